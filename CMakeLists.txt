@@ -1,0 +1,42 @@
+# bgrid: a bounding-grid pair finder for SPH, with a C++ core, a C API, a Fortran module,
+# drop-in replacements for the Liu & Liu neighbour searches, and the legacy SPH code they serve.
+cmake_minimum_required(VERSION 3.25)
+project(bgrid
+  VERSION 0.1.0
+  DESCRIPTION "Bounding-grid pair finder for SPH, with Fortran drop-ins for Liu & Liu codes"
+  LANGUAGES CXX Fortran)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BGRID_ENABLE_OPENMP "Parallelise the pair finder with OpenMP" ON)
+option(BGRID_BUILD_TESTS "Build the test suites and register them with CTest" ON)
+option(BGRID_BUILD_BENCHMARKS "Build the benchmark executables" ON)
+option(BGRID_NATIVE "Compile for the build machine (-march=native); results do not depend on it" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# Every Fortran module of the build lands in one include directory.
+set(BGRID_FORTRAN_MODULE_DIR ${PROJECT_BINARY_DIR}/fortran_modules)
+set(CMAKE_Fortran_MODULE_DIRECTORY ${BGRID_FORTRAN_MODULE_DIR})
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cpp/cmake)
+include(BgridDependencies)
+include(BgridCompilerOptions)
+
+include(GNUInstallDirs)
+
+add_subdirectory(cpp)
+add_subdirectory(fortran)
+add_subdirectory(legacy_sph)
+
+if(BGRID_BUILD_TESTS)
+  enable_testing()
+endif()
+if(BGRID_BUILD_TESTS OR BGRID_BUILD_BENCHMARKS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,17 @@
+# The C++ core of bgrid and its C API.
+configure_file(include/bgrid/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/bgrid/version.h @ONLY)
+
+add_library(bgrid STATIC
+  src/version.cpp)
+add_library(bgrid::bgrid ALIAS bgrid)
+target_include_directories(bgrid PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(bgrid PUBLIC cxx_std_17)
+target_link_libraries(bgrid
+  PUBLIC Eigen3::Eigen
+  PRIVATE bgrid_warnings bgrid_exact_fp bgrid_native)
+if(BGRID_ENABLE_OPENMP)
+  target_link_libraries(bgrid PUBLIC OpenMP::OpenMP_CXX)
+endif()

@@ -1,0 +1,22 @@
+# Compiler options shared by every bgrid target, carried by interface targets rather than
+# directory-wide flags, so that each target states what it needs.
+
+# bgrid_warnings: -Wall -Wextra for C++, -Wall for Fortran. Warnings are kept clean.
+add_library(bgrid_warnings INTERFACE)
+target_compile_options(bgrid_warnings INTERFACE
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow>
+  $<$<COMPILE_LANGUAGE:Fortran>:-Wall>)
+
+# bgrid_exact_fp: no contraction of a*b+c into an FMA, so that the C++ kernels and the Fortran
+# kernel round every operation the same way. Every target whose results are compared bit for bit
+# links this, the legacy Fortran code included.
+add_library(bgrid_exact_fp INTERFACE)
+target_compile_options(bgrid_exact_fp INTERFACE
+  $<$<COMPILE_LANGUAGE:CXX,Fortran>:-ffp-contract=off>)
+
+# bgrid_native: -march=native when BGRID_NATIVE is on. Correctness never depends on it; when it
+# is on, the tests are built (and run) with it too.
+add_library(bgrid_native INTERFACE)
+if(BGRID_NATIVE)
+  target_compile_options(bgrid_native INTERFACE $<$<COMPILE_LANGUAGE:CXX,Fortran>:-march=native>)
+endif()
