@@ -1,0 +1,1 @@
+# Benchmarks: separate executables that print tables; not part of the unit-test run.

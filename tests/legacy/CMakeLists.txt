@@ -1,0 +1,1 @@
+# End-to-end tests of legacy_sph: book runs, golden files, pair-set agreement, bad input.
