@@ -1,1 +1,136 @@
 # legacy_sph: a Liu & Liu style SPH code in fixed-form Fortran 77, with its scenes.
+#
+# Every program is the same set of sources compiled against one scene's param.inc. The functions
+# below build such a program (or the same sources minus the main program, as a library for test
+# programs), with PARAMETER values changed by name and source files swapped for others:
+#
+#   legacy_sph_add_program(<name> SCENE <scene> [NNPS <1|2>] [PARAMS "<name>=<value>" ...]
+#                          [REPLACE <file.f> <other.f> ...] [LINK <target> ...])
+#   legacy_sph_add_library(<name> SCENE <scene> ...same options...)
+#
+# SCENE names a folder of legacy_sph/scenes/. PARAMS sets PARAMETER values of the scene's param.inc
+# (NNPS n is short for PARAMS nnps=n). REPLACE swaps a file of legacy_sph/src/ (by file name) for
+# another file (a path relative to the calling CMakeLists.txt, or absolute). LINK adds libraries,
+# for example the bgrid drop-in's. The library carries the generated param.inc and the include
+# files of legacy_sph/src/ as PUBLIC include directories, so a test program that links it
+# compiles against the same param.inc.
+
+set(LEGACY_SPH_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "legacy_sph source folder")
+
+# The main program, and every other source of legacy_sph/src/ (one file per routine group).
+set(LEGACY_SPH_MAIN sph.f CACHE INTERNAL "legacy_sph main program")
+set(LEGACY_SPH_SOURCES
+  art_heat.f art_visc.f av_vel.f density.f direct_find.f eos.f external_force.f grid_geom.f
+  hsml.f init_grid.f input.f internal_force.f kernel.f link_list.f output.f part_timers.f
+  run_config.f single_step.f time_elapsed.f time_integration.f time_print.f viscosity.f
+  virt_part.f
+  CACHE INTERNAL "legacy_sph sources without the main program")
+
+# _legacy_sph_prepare(<name> <with_main> <args>...): writes <name>'s param.inc and sets
+# <name>_sources, <name>_include and <name>_link in the caller's scope.
+function(_legacy_sph_prepare name with_main)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "SCENE;NNPS" "PARAMS;REPLACE;LINK")
+  if(arg_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "legacy_sph: ${name}: unknown arguments ${arg_UNPARSED_ARGUMENTS}")
+  endif()
+  set(scene_inc ${LEGACY_SPH_DIR}/scenes/${arg_SCENE}/param.inc)
+  if(NOT arg_SCENE OR NOT EXISTS ${scene_inc})
+    message(FATAL_ERROR "legacy_sph: ${name}: no scene '${arg_SCENE}' (${scene_inc})")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${scene_inc})
+
+  # param.inc with the PARAMETER values replaced by name. Each name has exactly one statement
+  # "parameter (name = value)" in a scene's param.inc.
+  file(READ ${scene_inc} text)
+  set(params ${arg_PARAMS})
+  if(arg_NNPS)
+    list(APPEND params "nnps=${arg_NNPS}")
+  endif()
+  foreach(p IN LISTS params)
+    if(NOT p MATCHES "^([a-z_0-9]+)=(.+)$")
+      message(FATAL_ERROR "legacy_sph: ${name}: PARAMS entry '${p}' is not <name>=<value>")
+    endif()
+    set(pname ${CMAKE_MATCH_1})
+    set(pvalue ${CMAKE_MATCH_2})
+    set(pattern "parameter \\(${pname} = [^)\n]*\\)")
+    if(NOT text MATCHES "${pattern}")
+      message(FATAL_ERROR "legacy_sph: ${name}: ${arg_SCENE}/param.inc has no PARAMETER ${pname}")
+    endif()
+    string(REGEX REPLACE "${pattern}" "parameter (${pname} = ${pvalue})" text "${text}")
+  endforeach()
+  set(include_dir ${CMAKE_CURRENT_BINARY_DIR}/legacy_sph_include/${name})
+  set(inc ${include_dir}/param.inc)
+  set(old "")
+  if(EXISTS ${inc})
+    file(READ ${inc} old)
+  endif()
+  if(NOT old STREQUAL text)
+    file(WRITE ${inc} "${text}")
+  endif()
+
+  # Sources, with the named files swapped.
+  set(names ${LEGACY_SPH_SOURCES})
+  if(with_main)
+    list(APPEND names ${LEGACY_SPH_MAIN})
+  endif()
+  set(sources "")
+  foreach(f IN LISTS names)
+    list(APPEND sources ${LEGACY_SPH_DIR}/src/${f})
+  endforeach()
+  list(LENGTH arg_REPLACE n)
+  math(EXPR odd "${n} % 2")
+  if(odd)
+    message(FATAL_ERROR "legacy_sph: ${name}: REPLACE takes pairs <file.f> <other.f>")
+  endif()
+  while(arg_REPLACE)
+    list(POP_FRONT arg_REPLACE old_file new_file)
+    list(FIND names ${old_file} at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "legacy_sph: ${name}: REPLACE ${old_file}: not a file of legacy_sph/src")
+    endif()
+    get_filename_component(new_file ${new_file} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+    list(REMOVE_ITEM sources ${LEGACY_SPH_DIR}/src/${old_file})
+    list(APPEND sources ${new_file})
+  endwhile()
+
+  set(${name}_sources ${sources} PARENT_SCOPE)
+  set(${name}_include ${include_dir} ${LEGACY_SPH_DIR}/src PARENT_SCOPE)
+  set(${name}_link ${arg_LINK} PARENT_SCOPE)
+endfunction()
+
+# Options of every legacy_sph target: -O2 (outside Debug builds) and no FMA contraction
+# (bgrid_exact_fp), so that results are reproducible bit for bit, and -Wall (bgrid_warnings).
+# The spec's argument lists carry arguments that some routines do not use (w in art_visc, s and
+# e in time_integration, ...); they stay for interface compatibility, so that warning alone is off.
+function(_legacy_sph_options target scope)
+  target_compile_options(${target} ${scope}
+    $<$<AND:$<COMPILE_LANGUAGE:Fortran>,$<NOT:$<CONFIG:Debug>>>:-O2>
+    $<$<COMPILE_LANGUAGE:Fortran>:-Wno-unused-dummy-argument>)
+  target_link_libraries(${target} ${scope} bgrid_exact_fp bgrid_warnings)
+endfunction()
+
+function(legacy_sph_add_program name)
+  _legacy_sph_prepare(${name} TRUE ${ARGN})
+  add_executable(${name} ${${name}_sources})
+  target_include_directories(${name} PRIVATE ${${name}_include})
+  _legacy_sph_options(${name} PRIVATE)
+  if(${name}_link)
+    target_link_libraries(${name} PRIVATE ${${name}_link})
+  endif()
+endfunction()
+
+function(legacy_sph_add_library name)
+  _legacy_sph_prepare(${name} FALSE ${ARGN})
+  add_library(${name} STATIC ${${name}_sources})
+  target_include_directories(${name} PUBLIC ${${name}_include})
+  _legacy_sph_options(${name} PRIVATE)
+  if(${name}_link)
+    target_link_libraries(${name} PUBLIC ${${name}_link})
+  endif()
+endfunction()
+
+# The four programs: each scene with the code's own searches.
+legacy_sph_add_program(shock_tube_direct SCENE shock_tube NNPS 1)
+legacy_sph_add_program(shear_cavity_direct SCENE shear_cavity NNPS 1)
+legacy_sph_add_program(shock_tube_linklist SCENE shock_tube NNPS 2)
+legacy_sph_add_program(shear_cavity_linklist SCENE shear_cavity NNPS 2)
