@@ -139,7 +139,8 @@ c-----------------------------------------------------------------------
         call run_fail('no complete &run group in namelist file '//
      &                trim(fname))
       else if (ios.gt.0) then
-        call run_fail('namelist file '//trim(fname)//': '//trim(iom)//
+        call run_fail('namelist file '//trim(fname)//
+     &    ': unknown key or bad value: '//trim(iom)//
      &    ' (keys: n, dt, steps, print_step, save_step, output_dir)')
       endif
       close(unit)
