@@ -154,9 +154,11 @@ c     Grid limits for link_list.  The tube's ends are free: the gas
 c     expands into vacuum, whose front moves at no more than
 c     2c/(gamma-1) = 5.92 (left state, adiabatic c); SPH's end particles
 c     are slower.  The margin lets the gas travel at 7 for the planned
-c     run time (the namelist's steps, or else the book's 40 steps).
+c     run time: the namelist's steps, or else (steps read from stdin,
+c     unknown here) 100 steps, 2.5 times the book run.  A longer run
+c     with link_list stops with "Particle out of range".
       if (run_asksteps) then
-        tend = 40*run_dt
+        tend = 100*run_dt
       else
         tend = run_steps*run_dt
       endif

@@ -14,8 +14,12 @@ set(crash_regex "runtime error|Backtrace|Segmentation|SIGSEGV|Program received s
 function(legacy_case name)
   cmake_parse_arguments(PARSE_ARGV 1 a "EXPECT_FAIL"
     "PROGRAM;OUTDIR;SAME_AS;DIFFER_FROM;CLOSE_TO;RTOL;ATOL;TIMEOUT"
-    "INPUT;NAMELIST;ARGS;EXPECT_REGEX;REJECT_REGEX;FILES;CHECK;LINES_REGEX;DEPENDS")
-  set(content "set(PROGRAM \"$<TARGET_FILE:${a_PROGRAM}>\")\n")
+    "INPUT;NAMELIST;ARGS;EXPECT_REGEX;REJECT_REGEX;FILES;CHECK;LINES_REGEX")
+  if(TARGET ${a_PROGRAM})
+    set(content "set(PROGRAM \"$<TARGET_FILE:${a_PROGRAM}>\")\n")
+  else()
+    set(content "set(PROGRAM \"${a_PROGRAM}\")\n")
+  endif()
   string(APPEND content "set(WORKDIR \"${CMAKE_CURRENT_BINARY_DIR}/work/${name}\")\n")
   string(APPEND content "set(COMPARE_DAT \"$<TARGET_FILE:legacy_compare_dat>\")\n")
   if(a_EXPECT_FAIL)
@@ -192,3 +196,15 @@ legacy_case(bad_input.no_steps_on_stdin PROGRAM shock_tube_direct
   EXPECT_FAIL EXPECT_REGEX " >>> ERROR <<< : cannot read the number of time steps")
 legacy_case(bad_input.two_arguments PROGRAM shock_tube_direct ARGS a.nml b.nml
   EXPECT_FAIL EXPECT_REGEX " >>> ERROR <<< : usage: .*shock_tube_direct \\[run.nml\\]")
+
+# ---- The plain Makefile builds the same program, with the same bits --------------------------
+find_program(LEGACY_GNU_MAKE NAMES gmake make)
+if(LEGACY_GNU_MAKE)
+  set(make_build ${CMAKE_CURRENT_BINARY_DIR}/make_build)
+  add_test(NAME legacy.makefile.build
+    COMMAND ${LEGACY_GNU_MAKE} -C ${LEGACY_SPH_DIR} -j2 BUILD=${make_build} shock_tube_direct)
+  set_tests_properties(legacy.makefile.build PROPERTIES FIXTURES_SETUP legacy_makefile)
+  legacy_case(makefile.shock_tube_book PROGRAM ${make_build}/bin/shock_tube_direct INPUT 40 0
+    FILES ${book_files} SAME_AS ${golden}/shock_tube)
+  set_tests_properties(legacy.makefile.shock_tube_book PROPERTIES FIXTURES_REQUIRED legacy_makefile)
+endif()

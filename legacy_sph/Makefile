@@ -1,0 +1,58 @@
+# Plain GNU make build of legacy_sph, for users without CMake. From this folder:
+#
+#   make                      the four programs, in build/bin/
+#   make shock_tube_direct    one of them
+#   make BUILD=/tmp/sph FC=gfortran FFLAGS="-O2 -ffp-contract=off -Wall"   elsewhere, other flags
+#   make clean
+#
+# Each program is all of src/*.f compiled against one scene's param.inc (scenes/<scene>/), with
+# the PARAMETER nnps set by sed, in its own folder build/<program>/. A program is declared by
+#
+#   $(eval $(call sph_program,<name>,<scene>,<nnps>,<sources>,<libraries>))
+#
+# so a variant that swaps files only passes another source list, for example
+#   $(filter-out src/direct_find.f src/link_list.f,$(SPH_SOURCES)) my/direct_find.f my/link_list.f
+
+# GNU make's built-in FC is f77; take gfortran unless FC is set.
+ifeq ($(origin FC),default)
+FC := gfortran
+endif
+FFLAGS ?= -O2 -ffp-contract=off -Wall -Wno-unused-dummy-argument
+BUILD ?= build
+
+SPH_SOURCES := $(addprefix src/,sph.f art_heat.f art_visc.f av_vel.f density.f direct_find.f \
+  eos.f external_force.f grid_geom.f hsml.f init_grid.f input.f internal_force.f kernel.f \
+  link_list.f output.f part_timers.f run_config.f single_step.f time_elapsed.f \
+  time_integration.f time_print.f viscosity.f virt_part.f)
+SPH_INCLUDES := $(wildcard src/*.inc)
+
+PROGRAMS := shock_tube_direct shear_cavity_direct shock_tube_linklist shear_cavity_linklist
+
+.PHONY: all clean $(PROGRAMS)
+all: $(PROGRAMS)
+
+# sph_object(<name>,<source>): compile one source for program <name>.
+define sph_object
+$(BUILD)/$(1)/$(basename $(notdir $(2))).o: $(2) $(BUILD)/$(1)/param.inc $(SPH_INCLUDES)
+	$$(FC) $$(FFLAGS) -I$(BUILD)/$(1) -Isrc -c $(2) -o $$@
+endef
+
+# sph_program(<name>,<scene>,<nnps>,<sources>,<libraries>): the program build/bin/<name>.
+define sph_program
+$(1): $(BUILD)/bin/$(1)
+$(BUILD)/$(1)/param.inc: scenes/$(2)/param.inc
+	@mkdir -p $$(@D)
+	sed -e 's/parameter (nnps = [0-9]*)/parameter (nnps = $(3))/' $$< > $$@
+$(BUILD)/bin/$(1): $(foreach s,$(4),$(BUILD)/$(1)/$(basename $(notdir $(s))).o)
+	@mkdir -p $$(@D)
+	$$(FC) $$(FFLAGS) -o $$@ $$^ $(5)
+$(foreach s,$(4),$(eval $(call sph_object,$(1),$(s))))
+endef
+
+$(eval $(call sph_program,shock_tube_direct,shock_tube,1,$(SPH_SOURCES),))
+$(eval $(call sph_program,shear_cavity_direct,shear_cavity,1,$(SPH_SOURCES),))
+$(eval $(call sph_program,shock_tube_linklist,shock_tube,2,$(SPH_SOURCES),))
+$(eval $(call sph_program,shear_cavity_linklist,shear_cavity,2,$(SPH_SOURCES),))
+
+clean:
+	rm -rf $(BUILD)
