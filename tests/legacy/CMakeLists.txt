@@ -73,8 +73,17 @@ legacy_case(shock_tube.direct.book PROGRAM shock_tube_direct INPUT 40 0
 legacy_case(shock_tube.linklist.book PROGRAM shock_tube_linklist INPUT 40 0
   EXPECT_REGEX "search: link_list" ${table_regex}
   FILES ${book_files} CLOSE_TO ${golden}/shock_tube RTOL 1e-6 ATOL 1e-12)
+# The original program's screen output at step 100 of the cavity, as its specification records it: an
+# oracle independent of our golden files: statistics, monitored particle 1600.
+set(book_step100_regex
+  "current number of time step = +100 +current time= +4\\.99999989E-03"
+  "Particle: +42 +maximal interactions: +20" "Particle: +1601 +minimal interactions: +9"
+  "Average : +12\\.5979166" "Total pairs : +12094" "Particles with no interactions: +0"
+  "0\\.224808E\\+01  0\\.000000E\\+00  -\\.995458E\\+01  -\\.770650E\\+01"
+  "0\\.987520E-03  0\\.648316E-06  -\\.770650E\\+01")
 legacy_case(shear_cavity.direct.book PROGRAM shear_cavity_direct INPUT 500 0
   EXPECT_REGEX "search: direct_find" "density: summation, normalised" ${table_regex}
+               ${book_step100_regex}
                "time: virtual_particles +[0-9.]+ s" "time: viscosity +[0-9.]+ s"
                "time: external_force +[0-9.]+ s" "time: average_velocity +[0-9.]+ s"
                "Total pairs : +12094"
@@ -82,6 +91,7 @@ legacy_case(shear_cavity.direct.book PROGRAM shear_cavity_direct INPUT 500 0
   FILES ${book_files} ${vp_files} SAME_AS ${golden}/shear_cavity)
 legacy_case(shear_cavity.linklist.book PROGRAM shear_cavity_linklist INPUT 500 0
   EXPECT_REGEX "search: link_list" ${table_regex} "Total pairs : +12094"
+               ${book_step100_regex}
   FILES ${book_files} ${vp_files} CLOSE_TO ${golden}/shear_cavity RTOL 1e-6 ATOL 1e-15)
 
 # "Run more" continues the step count, the clock and the leap-frog: 20 + 20 steps equal 40.
