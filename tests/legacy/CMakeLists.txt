@@ -73,8 +73,8 @@ legacy_case(shock_tube.direct.book PROGRAM shock_tube_direct INPUT 40 0
 legacy_case(shock_tube.linklist.book PROGRAM shock_tube_linklist INPUT 40 0
   EXPECT_REGEX "search: link_list" ${table_regex}
   FILES ${book_files} CLOSE_TO ${golden}/shock_tube RTOL 1e-6 ATOL 1e-12)
-# The original program's screen output at step 100 of the cavity, as its specification records it: an
-# oracle independent of our golden files: statistics, monitored particle 1600.
+# The original program's screen output at step 100 of the cavity, as its specification records
+# it, is an oracle independent of our golden files: statistics and monitored particle 1600.
 set(book_step100_regex
   "current number of time step = +100 +current time= +4\\.99999989E-03"
   "Particle: +42 +maximal interactions: +20" "Particle: +1601 +minimal interactions: +9"
