@@ -58,13 +58,15 @@ foreach(scene shock_tube shear_cavity)
     PRIVATE legacy_sph_${scene} bgrid_exact_fp bgrid_warnings)
 endforeach()
 add_executable(legacy_conservation conservation.f)
-target_link_libraries(legacy_conservation PRIVATE legacy_sph_shock_tube bgrid_exact_fp bgrid_warnings)
+target_link_libraries(legacy_conservation
+  PRIVATE legacy_sph_shock_tube bgrid_exact_fp bgrid_warnings)
 
 # ---- Book runs: the book's set-up, with each search method -------------------------------------
 # The direct runs write the golden files byte for byte. link_list sums the pairs in another order,
 # so its runs are compared within a round-off tolerance.
 set(table_regex "time: neighbour_search +[0-9]+\\.[0-9]+ s" "time: density +[0-9.]+ s"
-                "time: internal_force +[0-9.]+ s" "time: rest +-?[0-9.]+ s" "time: total +[0-9.]+ s")
+                "time: internal_force +[0-9.]+ s" "time: rest +-?[0-9.]+ s"
+                "time: total +[0-9.]+ s")
 legacy_case(shock_tube.direct.book PROGRAM shock_tube_direct INPUT 40 0
   EXPECT_REGEX "search: direct_find" "effect: artificial_viscosity +on" "effect: viscosity +off"
                ${table_regex} "time: artificial_viscosity +[0-9.]+ s"
@@ -171,7 +173,8 @@ legacy_case(shear_cavity.scaled PROGRAM shear_cavity_direct
             "output_dir = '@WORKDIR@' /"
   OUTDIR @WORKDIR@
   EXPECT_REGEX "Total number of particles +2500" "Number of virtual particles: +400"
-  LINES_REGEX "xv_vp.dat|^ +400$" "xv_vp.dat|^   2501  0\\.00000000E\\+00  0\\.12500001E-02  0\\.10000000E-02 "
+  LINES_REGEX "xv_vp.dat|^ +400$"
+              "xv_vp.dat|^   2501  0\\.00000000E\\+00  0\\.12500001E-02  0\\.10000000E-02 "
               "ini_xv.dat|^  2500  0\\.12375001E-02  0\\.12375001E-02 "
   FILES f_xv.dat f_state.dat f_other.dat ${vp_files})
 
@@ -198,7 +201,8 @@ legacy_bad(shear_cavity_over_maxn shear_cavity_direct "&run n = 1001 /"
   "n = 1001 needs 1010009 particles .*over maxn = 1010000")
 legacy_bad(dt_not_positive shock_tube_direct "&run dt = -0.001 /" "dt must be positive")
 legacy_bad(steps_negative shock_tube_direct "&run steps = -3 /" "steps must not be negative")
-legacy_bad(print_step_zero shock_tube_direct "&run print_step = 0 /" "print_step must be at least 1")
+legacy_bad(print_step_zero shock_tube_direct "&run print_step = 0 /"
+  "print_step must be at least 1")
 legacy_bad(save_step_zero shear_cavity_direct "&run save_step = 0 /" "save_step must be at least 1")
 legacy_case(bad_input.missing_namelist_file PROGRAM shock_tube_direct ARGS no_such.nml
   EXPECT_FAIL EXPECT_REGEX "^ >>> ERROR <<< : cannot open the namelist file no_such.nml\n$")
