@@ -2,7 +2,12 @@
 configure_file(include/bgrid/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/bgrid/version.h @ONLY)
 
 add_library(bgrid STATIC
-  src/version.cpp)
+  src/version.cpp
+  src/kernel.cpp
+  src/grid_layout.cpp
+  src/bounding_grid.cpp
+  src/pair_finder.cpp
+  src/c_api.cpp)
 add_library(bgrid::bgrid ALIAS bgrid)
 target_include_directories(bgrid PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -12,6 +17,9 @@ target_compile_features(bgrid PUBLIC cxx_std_17)
 target_link_libraries(bgrid
   PUBLIC Eigen3::Eigen
   PRIVATE bgrid_warnings bgrid_exact_fp bgrid_native)
+# sqrt without errno lets the kernel batches vectorise; it does not change any result (sqrt is
+# correctly rounded either way, and no argument is negative).
+target_compile_options(bgrid PRIVATE -fno-math-errno)
 if(BGRID_ENABLE_OPENMP)
   target_link_libraries(bgrid PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -1,5 +1,57 @@
 # GoogleTest suites of the C++ core and the C API.
+# Every suite is built with -ffp-contract=off (bgrid_exact_fp), like the brute-force oracle it
+# contains, so that the oracle rounds as the legacy Fortran does.
 add_executable(bgrid_cpp_tests
-  version_test.cpp)
-target_link_libraries(bgrid_cpp_tests PRIVATE bgrid GTest::gtest_main bgrid_warnings bgrid_native)
+  version_test.cpp
+  kernel_test.cpp
+  exact_radius_test.cpp
+  pair_finder_test.cpp
+  edge_cases_test.cpp
+  c_api_test.cpp)
+target_include_directories(bgrid_cpp_tests PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/cpp/src)  # internal headers under test (exact_radius.hpp)
+target_link_libraries(bgrid_cpp_tests PRIVATE
+  bgrid GTest::gtest_main bgrid_warnings bgrid_exact_fp bgrid_native)
 gtest_discover_tests(bgrid_cpp_tests DISCOVERY_TIMEOUT 60)
+
+# The global operator new is replaced here to count allocations, so this suite has its own
+# executable.
+add_executable(bgrid_allocation_tests allocation_test.cpp)
+target_include_directories(bgrid_allocation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bgrid_allocation_tests PRIVATE
+  bgrid GTest::gtest_main bgrid_warnings bgrid_exact_fp bgrid_native)
+gtest_discover_tests(bgrid_allocation_tests DISCOVERY_TIMEOUT 60)
+
+# The kernels against legacy_sph's Fortran kernel, bit for bit: one executable per (dim, skf),
+# each with the Fortran routine compiled against a generated param.inc. kernel.f is copied next
+# to its param.inc, because Fortran looks for included files beside the source first. It is
+# compiled with optimisation in every build type: gfortran expands integer powers such as
+# q**5 into multiplications only when optimising (at -O0 it calls __powidf2, which rounds
+# differently), and the optimised expansion is the legacy reference.
+set(legacy_kernel_source ${PROJECT_SOURCE_DIR}/legacy_sph/src/kernel.f)
+foreach(dim 1 2 3)
+  foreach(skf 1 2 3)
+    set(tag dim${dim}_skf${skf})
+    set(dir ${CMAKE_CURRENT_BINARY_DIR}/legacy_kernel_${tag})
+    set(BGRID_TEST_DIM ${dim})
+    set(BGRID_TEST_SKF ${skf})
+    configure_file(legacy_kernel/param.inc.in ${dir}/param.inc @ONLY)
+    configure_file(${legacy_kernel_source} ${dir}/kernel.f COPYONLY)
+    add_library(legacy_kernel_${tag} OBJECT
+      ${dir}/kernel.f
+      legacy_kernel/legacy_kernel_bridge.f90)
+    set_target_properties(legacy_kernel_${tag} PROPERTIES
+      Fortran_MODULE_DIRECTORY ${dir}/modules)
+    target_link_libraries(legacy_kernel_${tag} PRIVATE bgrid_exact_fp)
+    target_compile_options(legacy_kernel_${tag} PRIVATE -O2)
+
+    add_executable(bgrid_kernel_vs_fortran_${tag} kernel_vs_fortran_test.cpp)
+    target_compile_definitions(bgrid_kernel_vs_fortran_${tag} PRIVATE
+      BGRID_TEST_DIM=${dim} BGRID_TEST_SKF=${skf})
+    target_link_libraries(bgrid_kernel_vs_fortran_${tag} PRIVATE
+      legacy_kernel_${tag} bgrid GTest::gtest_main bgrid_warnings bgrid_exact_fp bgrid_native)
+    gtest_discover_tests(bgrid_kernel_vs_fortran_${tag}
+      TEST_SUFFIX .dim${dim}_skf${skf} DISCOVERY_TIMEOUT 60)
+  endforeach()
+endforeach()

@@ -1,0 +1,101 @@
+// Divisions: the automatic choice, the caps, and coarsening.
+#include "grid_layout.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace bgrid::detail {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A cell is never narrower than reach / kMinCellsPerReach[dim-1]: this bounds the number of cells
+// a particle is registered in by (2k + 1)^dim (33, 81, 125), hence memory by O(n).
+constexpr double kMinCellsPerReach[3] = {16.0, 4.0, 2.0};
+
+// The automatic cell width, in units of the support radius, per dimension. A cell of about one
+// support radius balances the registrations per particle ((1 + 2R/c)^dim) against the
+// candidates per particle (the density times (c + 2R)^dim / 2); the values come from the
+// division sweeps of the benchmark.
+constexpr double kAutoCellWidth[3] = {1.0, 1.0, 1.0};
+
+// Below this many particles a single cell (all pairs) is at least as fast as any grid.
+constexpr std::int64_t kAutoSingleCellBelow = 0;
+
+std::int64_t max_axis_cells(std::int64_t n) {
+  return 8 * n + 4096;
+}
+
+int clamp_divisions(double v, std::int64_t cap) {
+  if (!(v >= 1.0)) return 1;
+  const double c =
+      static_cast<double>(std::min<std::int64_t>(cap, std::numeric_limits<int>::max()));
+  return static_cast<int>(std::min(v, c));
+}
+
+void set_inverse_widths(int dim, const Bounds& b, GridLayout& layout) {
+  for (int d = 0; d < dim; ++d) {
+    const double extent = b.hi[d] - b.lo[d];
+    layout.lo[d] = b.lo[d];
+    layout.inv[d] = layout.n[d] > 1 ? layout.n[d] / extent : 0.0;
+  }
+}
+
+}  // namespace
+
+double conservative_reach(double radius, double max_abs) {
+  if (!(radius < kInf)) return kInf;
+  constexpr double kRel = 0x1p-40, kAbs = 0x1p-520;
+  return radius * (1.0 + kRel) + max_abs * kRel + kAbs;
+}
+
+std::int64_t max_cells(std::int64_t n) {
+  return std::min<std::int64_t>(4 * n + 65536, std::numeric_limits<std::int32_t>::max());
+}
+
+GridLayout plan_layout(int dim, std::int64_t n, const Bounds& bounds, double radius,
+                       const int* requested) {
+  GridLayout layout;
+  layout.reach = conservative_reach(radius, bounds.max_abs);
+  const double reach = layout.reach;
+  for (int d = 0; d < dim; ++d) {
+    const double extent = bounds.hi[d] - bounds.lo[d];
+    double want;
+    if (requested != nullptr) {
+      want = requested[d];
+    } else if (n < kAutoSingleCellBelow) {
+      want = 1.0;
+    } else {
+      want = extent / (kAutoCellWidth[dim - 1] * radius);
+    }
+    // Cap: cells at least reach/k wide (a NaN or infinite ratio gives one cell).
+    const double by_width = std::floor(extent * kMinCellsPerReach[dim - 1] / reach);
+    if (!(extent > 0.0) || !(extent < kInf)) want = 1.0;
+    want = std::min(want, by_width);
+    layout.n[d] = clamp_divisions(want, max_axis_cells(n));
+  }
+  set_inverse_widths(dim, bounds, layout);
+  return layout;
+}
+
+void coarsen_layout(int dim, const Bounds& bounds, double cells, std::int64_t max_cells,
+                    GridLayout& layout) {
+  // Aim a little below the limit, since dropping empty rows makes the outcome approximate.
+  double factor = 0.5;
+  if (cells > 0.0) factor = std::min(0.9, 0.9 * std::pow(max_cells / cells, 1.0 / dim));
+  bool changed = false;
+  for (int d = 0; d < dim; ++d) {
+    const int before = layout.n[d];
+    layout.n[d] = clamp_divisions(std::floor(before * factor), before);
+    changed |= layout.n[d] != before;
+  }
+  if (!changed) {
+    // A factor close to 1 may round to no change: halve the largest axis instead.
+    int* widest = std::max_element(layout.n.begin(), layout.n.begin() + dim);
+    *widest = std::max(1, *widest / 2);
+  }
+  set_inverse_widths(dim, bounds, layout);
+}
+
+}  // namespace bgrid::detail

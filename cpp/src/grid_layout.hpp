@@ -1,0 +1,50 @@
+// The choice of the inner cells: the conservative reach, the automatic divisions and the caps
+// that keep memory O(n).
+#ifndef BGRID_SRC_GRID_LAYOUT_HPP
+#define BGRID_SRC_GRID_LAYOUT_HPP
+
+#include <array>
+#include <cstdint>
+
+#include "bounding_grid.hpp"
+
+namespace bgrid::detail {
+
+/// The particles' bounding box.
+struct Bounds {
+  std::array<double, 3> lo{0.0, 0.0, 0.0};
+  std::array<double, 3> hi{0.0, 0.0, 0.0};
+  double max_abs = 0.0;  ///< the largest |coordinate| over all axes
+};
+
+/**
+ * The reach R' by which inner cells are widened: the largest support radius R, enlarged so that
+ * rounding can never hide a pair.
+ *
+ * An accepted pair has sqrt(r2) < R, hence every computed |dx(d)| <= sqrt(r2) (the terms of r2
+ * are non-negative and rounding is monotone), and the exact coordinate difference exceeds R by
+ * at most a few relative ulps, plus an absolute 2^-537 when dx(d)^2 underflows. The registration
+ * also rounds x -/+ R', which costs up to one ulp of the largest coordinate. R' covers all of
+ * that with a wide margin: R' = R (1 + 2^-40) + max|x| 2^-40 + 2^-520.
+ */
+double conservative_reach(double radius, double max_abs);
+
+/// The most cells a grid may have for n particles (dense storage stays O(n)).
+std::int64_t max_cells(std::int64_t n);
+
+/**
+ * The layout for n particles in `bounds` with support radius `radius` (the largest
+ * scale_k * h). `requested` holds dim divisions, or is null for the automatic choice. The
+ * divisions are capped as documented in pair_finder.hpp.
+ */
+GridLayout plan_layout(int dim, std::int64_t n, const Bounds& bounds, double radius,
+                       const int* requested);
+
+/// Makes the cells coarser after build_grid() refused the layout (too many cells, or a reach
+/// of more than 255 cells). `cells` is the cell count that was too large (0 if unknown).
+void coarsen_layout(int dim, const Bounds& bounds, double cells, std::int64_t max_cells,
+                    GridLayout& layout);
+
+}  // namespace bgrid::detail
+
+#endif  // BGRID_SRC_GRID_LAYOUT_HPP

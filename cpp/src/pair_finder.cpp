@@ -1,0 +1,383 @@
+// PairFinder: argument and input checks, the grid layout, and the dispatch of the search to its
+// (dimension, kernel, h form, output) instantiation, serial or parallel.
+#include "bgrid/pair_finder.hpp"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <limits>
+#include <new>
+
+#include "bounding_grid.hpp"
+#include "buffer.hpp"
+#include "exact_radius.hpp"
+#include "grid_layout.hpp"
+#include "pair_search.hpp"
+#include "parallel.hpp"
+
+namespace bgrid {
+namespace {
+
+using detail::Bounds;
+using detail::Buffer;
+using detail::GridLayout;
+using detail::SearchInput;
+using detail::SearchOutput;
+
+// Below this many particles the search runs on one thread: a parallel region costs more than
+// it saves. The output does not depend on it.
+constexpr std::int64_t kParallelSearchMin = 20000;
+constexpr std::int64_t kParallelGridMin = 50000;
+
+// A parallel search works on blocks of consecutive particles, handed out dynamically; each
+// block's pairs go to an offset fixed by a prefix sum, so the schedule does not matter.
+constexpr std::int64_t kMinBlock = 1024;
+constexpr int kBlocksPerThread = 64;
+
+const char* describe_nonfinite(double v) {
+  if (std::isnan(v)) return "NaN";
+  return v > 0 ? "+Inf" : "-Inf";
+}
+
+}  // namespace
+
+struct PairFinder::Impl {
+  std::array<std::array<int, 3>, 3> requested{};  // per dim; all 0 = automatic
+  bool pairs_only = false;
+  int thread_setting = 0;  // 0 = the OpenMP default
+  char error[256] = {0};
+  std::array<int, 3> used{0, 0, 0};
+  std::int64_t required = 0;
+
+  detail::GridStorage grid;
+  Buffer<int> private_counts;
+  Buffer<std::int64_t> block_pairs;
+
+  Status fail(Status s, const char* format, ...) {
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(error, sizeof error, format, args);
+    va_end(args);
+    return s;
+  }
+
+  double bytes() const {
+    return grid.bytes() + static_cast<double>(private_counts.bytes() + block_pairs.bytes());
+  }
+
+  Status check_arguments(const Particles& p, int skf, const PairList& out) {
+    if (p.dim < 1 || p.dim > 3)
+      return fail(Status::kInvalidArgument, "dim = %d is not 1, 2 or 3", p.dim);
+    if (p.n < 0) return fail(Status::kInvalidArgument, "n = %d is negative", p.n);
+    if (p.nh != 1 && p.nh != p.n)
+      return fail(Status::kInvalidArgument, "nh = %d is neither 1 nor n = %d", p.nh, p.n);
+    if (skf < 1 || skf > 3) return fail(Status::kInvalidArgument, "skf = %d is not 1, 2 or 3", skf);
+    if (out.capacity < 0)
+      return fail(Status::kInvalidArgument, "max_interaction = %d is negative", out.capacity);
+    if (p.n > 0 && p.x == nullptr) return fail(Status::kInvalidArgument, "x is NULL");
+    if (p.n > 0 && p.h == nullptr) return fail(Status::kInvalidArgument, "h is NULL");
+    if (p.n > 0 && out.countiac == nullptr)
+      return fail(Status::kInvalidArgument, "countiac is NULL");
+    if (out.capacity > 0 && (out.pair_i == nullptr || out.pair_j == nullptr))
+      return fail(Status::kInvalidArgument, "pair_i or pair_j is NULL");
+    if (out.capacity > 0 && !pairs_only && (out.w == nullptr || out.dwdx == nullptr))
+      return fail(Status::kInvalidArgument, "w or dwdx is NULL (allowed in pairs-only mode only)");
+    return Status::kOk;
+  }
+
+  // The bounding box, after checking that every coordinate is finite.
+  template <int Dim>
+  Status scan_coordinates(const double* x, std::int64_t n, Bounds& b) {
+    using Vec = Eigen::Array<double, Dim, 1>;
+    const Eigen::Map<const Eigen::Matrix<double, Dim, Eigen::Dynamic>> X(x, Dim, n);
+    Vec lo = X.col(0).array(), hi = lo;
+    bool finite = true;
+    for (std::int64_t j = 0; j < n; ++j) {
+      const Vec v = X.col(j).array();
+      finite = finite && v.isFinite().all();
+      lo = lo.min(v);
+      hi = hi.max(v);
+    }
+    if (!finite) {
+      for (std::int64_t j = 0; j < n; ++j)
+        for (int d = 0; d < Dim; ++d)
+          if (!std::isfinite(X(d, j)))
+            return fail(Status::kNonFiniteCoordinate, "particle %lld: x(%d) is %s",
+                        static_cast<long long>(j + 1), d + 1, describe_nonfinite(X(d, j)));
+    }
+    for (int d = 0; d < Dim; ++d) {
+      b.lo[d] = lo[d];
+      b.hi[d] = hi[d];
+      b.max_abs = std::max({b.max_abs, std::fabs(lo[d]), std::fabs(hi[d])});
+    }
+    return Status::kOk;
+  }
+
+  // Checks the smoothing lengths; finds the largest and whether they are all equal.
+  Status scan_smoothing_lengths(const Particles& p, double& hmax, bool& uniform) {
+    const auto bad = [](double v) { return !(v > 0.0) || !std::isfinite(v); };
+    const auto what = [](double v) -> const char* {
+      return std::isnan(v) ? "is NaN" : (std::isinf(v) ? (v > 0 ? "is +Inf" : "is -Inf") : nullptr);
+    };
+    if (p.nh == 1) {
+      const double v = p.h[0];
+      if (bad(v)) {
+        if (what(v) != nullptr)
+          return fail(Status::kInvalidSmoothingLength, "h (one for all particles) %s", what(v));
+        return fail(Status::kInvalidSmoothingLength,
+                    "h (one for all particles) = %g is not positive", v);
+      }
+      hmax = v;
+      uniform = true;
+      return Status::kOk;
+    }
+    const double h0 = p.h[0];
+    double top = h0;
+    bool all_equal = true, all_good = true;
+    for (std::int64_t j = 0; j < p.n; ++j) {
+      const double v = p.h[j];
+      all_good = all_good && !bad(v);
+      all_equal = all_equal && v == h0;
+      top = std::max(top, v);
+    }
+    if (!all_good) {
+      for (std::int64_t j = 0; j < p.n; ++j) {
+        const double v = p.h[j];
+        if (!bad(v)) continue;
+        if (what(v) != nullptr)
+          return fail(Status::kInvalidSmoothingLength, "particle %lld: h %s",
+                      static_cast<long long>(j + 1), what(v));
+        return fail(Status::kInvalidSmoothingLength, "particle %lld: h = %g is not positive",
+                    static_cast<long long>(j + 1), v);
+      }
+    }
+    hmax = top;
+    // Equal h give hbar = (h + h)/2 = h exactly unless h + h overflows; then the uniform search
+    // makes the same decisions and kernel calls as the per-pair one, only faster.
+    uniform = all_equal && std::isfinite(h0 + h0);
+    return Status::kOk;
+  }
+
+  template <int Dim, KernelType Kind, bool kUniform, bool kKernel>
+  std::int64_t search(const SearchInput& in, std::int64_t n, const SearchOutput& out, int* countiac,
+                      int threads) {
+    using Search = detail::PairSearch<Dim, Kind, kUniform, kKernel>;
+    using Counter = detail::PairSearch<Dim, KernelType::kCubicSpline, kUniform, false>;
+    if (threads <= 1 || n < kParallelSearchMin) return Search::fill(in, 0, n, 0, out, countiac);
+
+    // Counts per block (and countiac, with private columns per thread), a prefix sum over the
+    // blocks, then every block fills its own slice of the output.
+    const std::int64_t blocks = std::max<std::int64_t>(
+        1, std::min<std::int64_t>(n / kMinBlock, threads * kBlocksPerThread));
+    std::int64_t* offset = block_pairs.ensure(blocks + 1);
+    int* priv = private_counts.ensure(static_cast<std::int64_t>(threads - 1) * n);
+    std::int64_t total = 0;
+#pragma omp parallel num_threads(threads)
+    {
+      const int t = detail::thread_index(), team = detail::team_size();
+      int* counts = t == 0 ? countiac : priv + (t - 1) * n;
+      if (t > 0) std::fill(counts, counts + n, 0);
+#pragma omp barrier
+#pragma omp for schedule(dynamic, 1)
+      for (std::int64_t b = 0; b < blocks; ++b) {
+        std::int64_t i0, i1;
+        detail::split_range(n, static_cast<int>(blocks), static_cast<int>(b), i0, i1);
+        offset[b + 1] = Counter::count(in, i0, i1, counts);
+      }
+#pragma omp single
+      {
+        offset[0] = 0;
+        for (std::int64_t b = 0; b < blocks; ++b) offset[b + 1] += offset[b];
+        total = offset[blocks];
+      }
+      if (total <= out.capacity) {
+#pragma omp for schedule(dynamic, 1) nowait
+        for (std::int64_t b = 0; b < blocks; ++b) {
+          std::int64_t i0, i1;
+          detail::split_range(n, static_cast<int>(blocks), static_cast<int>(b), i0, i1);
+          Search::fill(in, i0, i1, offset[b], out, nullptr);
+        }
+      }
+#pragma omp for schedule(static)
+      for (std::int64_t i = 0; i < n; ++i) {
+        int sum = countiac[i];
+        for (int u = 1; u < team; ++u) sum += priv[(u - 1) * n + i];
+        countiac[i] = sum;
+      }
+    }
+    return total;
+  }
+
+  template <int Dim, KernelType Kind>
+  std::int64_t search_kind(const SearchInput& in, std::int64_t n, const SearchOutput& out,
+                           int* countiac, int threads, bool uniform) {
+    if (uniform) {
+      return pairs_only ? search<Dim, Kind, true, false>(in, n, out, countiac, threads)
+                        : search<Dim, Kind, true, true>(in, n, out, countiac, threads);
+    }
+    return pairs_only ? search<Dim, Kind, false, false>(in, n, out, countiac, threads)
+                      : search<Dim, Kind, false, true>(in, n, out, countiac, threads);
+  }
+
+  template <int Dim>
+  Status find_dim(const Particles& p, int skf, PairList& out) {
+    const std::int64_t n = p.n;
+    Bounds bounds;
+    if (Status s = scan_coordinates<Dim>(p.x, n, bounds); s != Status::kOk) return s;
+    double hmax = 0.0;
+    bool uniform = false;
+    if (Status s = scan_smoothing_lengths(p, hmax, uniform); s != Status::kOk) return s;
+
+    std::fill(out.countiac, out.countiac + n, 0);
+    used = {1, 1, 1};
+    if (n == 1) {
+      out.niac = 0;
+      return Status::kOk;
+    }
+
+    const KernelType kind = static_cast<KernelType>(skf);
+    const double scale = support_scale(kind);
+    const int threads = thread_setting > 0 ? thread_setting : detail::default_threads();
+    const int grid_parts = n >= kParallelGridMin ? threads : 1;
+
+    const std::array<int, 3>& req = requested[Dim - 1];
+    const bool automatic =
+        std::all_of(req.begin(), req.begin() + Dim, [](int v) { return v == 0; });
+    GridLayout layout =
+        detail::plan_layout(Dim, n, bounds, scale * hmax, automatic ? nullptr : req.data());
+    const std::int64_t max_cells = detail::max_cells(n);
+    for (;;) {
+      double needed = 0.0;
+      if (detail::build_grid<Dim>(p.x, n, layout, max_cells, grid_parts, grid, needed)) break;
+      detail::coarsen_layout(Dim, bounds, needed, max_cells, layout);
+    }
+    for (int d = 0; d < Dim; ++d) used[d] = layout.n[d];
+
+    SearchInput in;
+    in.x = p.x;
+    in.h = p.h;
+    in.h0 = p.h[0];
+    in.scale = scale;
+    in.threshold = uniform ? detail::sqrt_threshold(scale * in.h0) : 0.0;
+    in.inner = grid.inner.data();
+    in.pos = grid.pos.data();
+    in.start = grid.start.data();
+    in.outer = grid.outer.data();
+    SearchOutput so;
+    so.capacity = out.capacity;
+    so.pair_i = out.pair_i;
+    so.pair_j = out.pair_j;
+    so.w = out.w;
+    so.dwdx = out.dwdx;
+
+    std::int64_t total = 0;
+    switch (kind) {
+      case KernelType::kCubicSpline:
+        total =
+            search_kind<Dim, KernelType::kCubicSpline>(in, n, so, out.countiac, threads, uniform);
+        break;
+      case KernelType::kGaussian:
+        total = search_kind<Dim, KernelType::kGaussian>(in, n, so, out.countiac, threads, uniform);
+        break;
+      case KernelType::kQuinticSpline:
+        total =
+            search_kind<Dim, KernelType::kQuinticSpline>(in, n, so, out.countiac, threads, uniform);
+        break;
+    }
+    required = total;
+    out.niac = static_cast<int>(std::min<std::int64_t>(total, INT_MAX));
+    if (total > out.capacity)
+      return fail(Status::kCapacityExceeded,
+                  "%lld pairs do not fit in max_interaction = %d; retry with at least %lld",
+                  static_cast<long long>(total), out.capacity, static_cast<long long>(total));
+    return Status::kOk;
+  }
+
+  Status find(const Particles& p, int skf, PairList& out) {
+    error[0] = '\0';
+    required = 0;
+    if (Status s = check_arguments(p, skf, out); s != Status::kOk) return s;
+    if (p.n == 0) {
+      used = {1, 1, 1};
+      out.niac = 0;
+      return Status::kOk;
+    }
+    switch (p.dim) {
+      case 1:
+        return find_dim<1>(p, skf, out);
+      case 2:
+        return find_dim<2>(p, skf, out);
+      default:
+        return find_dim<3>(p, skf, out);
+    }
+  }
+};
+
+PairFinder::PairFinder() : impl_(new Impl) {}
+PairFinder::~PairFinder() = default;
+PairFinder::PairFinder(PairFinder&&) noexcept = default;
+PairFinder& PairFinder::operator=(PairFinder&&) noexcept = default;
+
+Status PairFinder::set_divisions(int dim, const int* divisions) noexcept {
+  if (dim < 1 || dim > 3)
+    return impl_->fail(Status::kInvalidArgument, "dim = %d is not 1, 2 or 3", dim);
+  if (divisions == nullptr) return impl_->fail(Status::kInvalidArgument, "divisions is NULL");
+  int zeros = 0;
+  for (int d = 0; d < dim; ++d) {
+    if (divisions[d] < 0)
+      return impl_->fail(Status::kInvalidArgument, "divisions(%d) = %d is negative", d + 1,
+                         divisions[d]);
+    zeros += divisions[d] == 0;
+  }
+  if (zeros != 0 && zeros != dim)
+    return impl_->fail(Status::kInvalidArgument, "divisions must be all 0 (automatic) or all >= 1");
+  std::array<int, 3>& req = impl_->requested[dim - 1];
+  req = {0, 0, 0};
+  for (int d = 0; d < dim; ++d) req[d] = divisions[d];
+  impl_->error[0] = '\0';
+  return Status::kOk;
+}
+
+void PairFinder::set_pairs_only(bool on) noexcept {
+  impl_->pairs_only = on;
+}
+
+Status PairFinder::set_threads(int threads) noexcept {
+  if (threads < 0)
+    return impl_->fail(Status::kInvalidArgument, "threads = %d is negative", threads);
+  impl_->thread_setting = threads;
+  impl_->error[0] = '\0';
+  return Status::kOk;
+}
+
+Status PairFinder::find(const Particles& particles, int skf, PairList& out) noexcept {
+  try {
+    return impl_->find(particles, skf, out);
+  } catch (const std::bad_alloc&) {
+    return impl_->fail(Status::kOutOfMemory, "out of memory (the finder holds %.0f bytes)",
+                       impl_->bytes());
+  } catch (...) {
+    return impl_->fail(Status::kInternalError, "internal error");
+  }
+}
+
+const char* PairFinder::last_error() const noexcept {
+  return impl_->error;
+}
+
+std::array<int, 3> PairFinder::divisions_used() const noexcept {
+  return impl_->used;
+}
+
+double PairFinder::memory_bytes() const noexcept {
+  return impl_->bytes();
+}
+
+std::int64_t PairFinder::required_pairs() const noexcept {
+  return impl_->required;
+}
+
+}  // namespace bgrid

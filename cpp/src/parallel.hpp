@@ -1,0 +1,50 @@
+// Thin OpenMP helpers, so that the rest of the code reads the same with OpenMP on or off.
+#ifndef BGRID_SRC_PARALLEL_HPP
+#define BGRID_SRC_PARALLEL_HPP
+
+#include <cstdint>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace bgrid::detail {
+
+/// The number of threads a parallel region would get by default.
+inline int default_threads() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+/// The calling thread's number within its team (0 outside a parallel region).
+inline int thread_index() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
+/// The size of the calling thread's team (1 outside a parallel region).
+inline int team_size() {
+#ifdef _OPENMP
+  return omp_get_num_threads();
+#else
+  return 1;
+#endif
+}
+
+/// Part `part` of `parts` contiguous, nearly equal parts of [0, n).
+inline void split_range(std::int64_t n, int parts, int part, std::int64_t& begin,
+                        std::int64_t& end) {
+  const std::int64_t q = n / parts, r = n % parts;
+  begin = part * q + (part < r ? part : r);
+  end = begin + q + (part < r ? 1 : 0);
+}
+
+}  // namespace bgrid::detail
+
+#endif  // BGRID_SRC_PARALLEL_HPP
