@@ -11,3 +11,11 @@ target_link_libraries(bgrid_fortran
   PRIVATE bgrid_warnings)
 # The C++ runtime is linked explicitly, because a Fortran program is linked by gfortran.
 target_link_libraries(bgrid_fortran PUBLIC stdc++)
+
+# The drop-in direct_find and link_list (fortran/dropin/) are sources, not a library: a program
+# compiles them with its own param.inc in place of its direct_find.f and link_list.f. They need
+# the C library and bgrid.fi only; bgrid_dropin carries both.
+set(BGRID_DROPIN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/dropin CACHE INTERNAL "bgrid drop-in folder")
+add_library(bgrid_dropin INTERFACE)
+target_include_directories(bgrid_dropin INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bgrid_dropin INTERFACE bgrid stdc++)

@@ -5,13 +5,14 @@
 # programs), with PARAMETER values changed by name and source files swapped for others:
 #
 #   legacy_sph_add_program(<name> SCENE <scene> [NNPS <1|2>] [PARAMS "<name>=<value>" ...]
-#                          [REPLACE <file.f> <other.f> ...] [LINK <target> ...])
+#                          [REPLACE <file.f> <other.f> ...] [SOURCES <file.f> ...]
+#                          [LINK <target> ...])
 #   legacy_sph_add_library(<name> SCENE <scene> ...same options...)
 #
 # SCENE names a folder of legacy_sph/scenes/. PARAMS sets PARAMETER values of the scene's param.inc
 # (NNPS n is short for PARAMS nnps=n). REPLACE swaps a file of legacy_sph/src/ (by file name) for
-# another file (a path relative to the calling CMakeLists.txt, or absolute). LINK adds libraries,
-# for example the bgrid drop-in's. The library carries the generated param.inc and the include
+# another file (a path relative to the calling CMakeLists.txt, or absolute). SOURCES adds files
+# (paths as for REPLACE). LINK adds libraries, for example the bgrid drop-in's. The library carries the generated param.inc and the include
 # files of legacy_sph/src/ as PUBLIC include directories, so a test program that links it
 # compiles against the same param.inc.
 
@@ -29,7 +30,7 @@ set(LEGACY_SPH_SOURCES
 # _legacy_sph_prepare(<name> <with_main> <args>...): writes <name>'s param.inc and sets
 # <name>_sources, <name>_include and <name>_link in the caller's scope.
 function(_legacy_sph_prepare name with_main)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "SCENE;NNPS" "PARAMS;REPLACE;LINK")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "SCENE;NNPS" "PARAMS;REPLACE;SOURCES;LINK")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "legacy_sph: ${name}: unknown arguments ${arg_UNPARSED_ARGUMENTS}")
   endif()
@@ -92,6 +93,10 @@ function(_legacy_sph_prepare name with_main)
     list(REMOVE_ITEM sources ${LEGACY_SPH_DIR}/src/${old_file})
     list(APPEND sources ${new_file})
   endwhile()
+  foreach(f IN LISTS arg_SOURCES)
+    get_filename_component(f ${f} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+    list(APPEND sources ${f})
+  endforeach()
 
   set(${name}_sources ${sources} PARENT_SCOPE)
   set(${name}_include ${include_dir} ${LEGACY_SPH_DIR}/src PARENT_SCOPE)
@@ -134,3 +139,30 @@ legacy_sph_add_program(shock_tube_direct SCENE shock_tube NNPS 1)
 legacy_sph_add_program(shear_cavity_direct SCENE shear_cavity NNPS 1)
 legacy_sph_add_program(shock_tube_linklist SCENE shock_tube NNPS 2)
 legacy_sph_add_program(shear_cavity_linklist SCENE shear_cavity NNPS 2)
+
+# The same programs with bgrid's drop-in in place of direct_find.f and link_list.f: what a user
+# does to a Liu & Liu program. legacy_sph_bgrid_program(<name> SCENE <scene> [OWN_KERNEL] ...)
+# takes the options of legacy_sph_add_program; OWN_KERNEL takes the drop-in variant that calls
+# the program's own kernel routine.
+function(legacy_sph_bgrid_program name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "OWN_KERNEL" "" "")
+  set(dropin ${BGRID_DROPIN_DIR})
+  set(variant ${dropin})
+  set(extra ${dropin}/bgrid_dropin.f)
+  if(arg_OWN_KERNEL)
+    set(variant ${dropin}/own_kernel)
+    list(APPEND extra ${variant}/bgrid_own_kernel.f)
+  endif()
+  cmake_parse_arguments(pass "" "SCENE;NNPS" "PARAMS;REPLACE;SOURCES;LINK" ${arg_UNPARSED_ARGUMENTS})
+  if(pass_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "legacy_sph: ${name}: unknown arguments ${pass_UNPARSED_ARGUMENTS}")
+  endif()
+  legacy_sph_add_program(${name} SCENE ${pass_SCENE} NNPS ${pass_NNPS} PARAMS ${pass_PARAMS}
+    REPLACE direct_find.f ${variant}/direct_find.f link_list.f ${variant}/link_list.f
+            ${pass_REPLACE}
+    SOURCES ${extra} ${pass_SOURCES}
+    LINK bgrid_dropin ${pass_LINK})
+endfunction()
+
+legacy_sph_bgrid_program(shock_tube_bgrid SCENE shock_tube NNPS 1)
+legacy_sph_bgrid_program(shear_cavity_bgrid SCENE shear_cavity NNPS 1)

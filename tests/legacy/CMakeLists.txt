@@ -3,18 +3,28 @@
 # scaled runs and bad input. Every test is named legacy.*; each one runs a program through
 # run_case.cmake (see the options there) or is a Fortran test program with an exit status.
 
-set(golden ${CMAKE_CURRENT_SOURCE_DIR}/golden)
-set(run_case ${CMAKE_CURRENT_SOURCE_DIR}/run_case.cmake)
-set(book_files ini_xv.dat ini_state.dat ini_other.dat f_xv.dat f_state.dat f_other.dat)
-set(vp_files xv_vp.dat state_vp.dat other_vp.dat)
-set(crash_regex "runtime error|Backtrace|Segmentation|SIGSEGV|Program received signal")
+# The golden files, the file lists and the runner are shared with tests/dropin.
+set(LEGACY_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden CACHE INTERNAL "legacy golden files")
+set(LEGACY_RUN_CASE ${CMAKE_CURRENT_SOURCE_DIR}/run_case.cmake CACHE INTERNAL "legacy runner")
+set(LEGACY_BOOK_FILES ini_xv.dat ini_state.dat ini_other.dat f_xv.dat f_state.dat f_other.dat
+    CACHE INTERNAL "files of a book run")
+set(LEGACY_VP_FILES xv_vp.dat state_vp.dat other_vp.dat CACHE INTERNAL "virtual-particle files")
+set(LEGACY_CRASH_REGEX "runtime error|Backtrace|Segmentation|SIGSEGV|Program received signal"
+    CACHE INTERNAL "output that means a crash")
+set(golden ${LEGACY_GOLDEN_DIR})
+set(book_files ${LEGACY_BOOK_FILES})
+set(vp_files ${LEGACY_VP_FILES})
 
-# legacy_case(<name> PROGRAM <target> [options of run_case.cmake]): the test legacy.<name>.
+# legacy_case(<name> PROGRAM <target> [PREFIX <prefix>] [ENVIRONMENT <var=value>...]
+#             [options of run_case.cmake]): the test <prefix>.<name> (prefix: legacy).
 # The options go into a small CMake file, so that lists and regular expressions need no quoting.
 function(legacy_case name)
   cmake_parse_arguments(PARSE_ARGV 1 a "EXPECT_FAIL"
-    "PROGRAM;OUTDIR;SAME_AS;DIFFER_FROM;CLOSE_TO;RTOL;ATOL;TIMEOUT"
-    "INPUT;NAMELIST;ARGS;EXPECT_REGEX;REJECT_REGEX;FILES;CHECK;LINES_REGEX")
+    "PROGRAM;PREFIX;OUTDIR;SAME_AS;DIFFER_FROM;CLOSE_TO;RTOL;ATOL;TIMEOUT"
+    "INPUT;NAMELIST;ARGS;EXPECT_REGEX;REJECT_REGEX;FILES;CHECK;LINES_REGEX;ENVIRONMENT")
+  if(NOT a_PREFIX)
+    set(a_PREFIX legacy)
+  endif()
   if(TARGET ${a_PROGRAM})
     set(content "set(PROGRAM \"$<TARGET_FILE:${a_PROGRAM}>\")\n")
   else()
@@ -31,15 +41,19 @@ function(legacy_case name)
       string(APPEND content "set(${var} [==[${a_${var}}]==])\n")
     endif()
   endforeach()
-  string(APPEND content "set(REJECT_REGEX [==[${crash_regex};${a_REJECT_REGEX}]==])\n")
+  string(APPEND content "set(REJECT_REGEX [==[${LEGACY_CRASH_REGEX};${a_REJECT_REGEX}]==])\n")
   string(REPLACE "@WORKDIR@" "${CMAKE_CURRENT_BINARY_DIR}/work/${name}" content "${content}")
   set(case_file ${CMAKE_CURRENT_BINARY_DIR}/cases/${name}.cmake)
   file(GENERATE OUTPUT ${case_file} CONTENT "${content}")
-  add_test(NAME legacy.${name} COMMAND ${CMAKE_COMMAND} -DCASE=${case_file} -P ${run_case})
+  add_test(NAME ${a_PREFIX}.${name}
+    COMMAND ${CMAKE_COMMAND} -DCASE=${case_file} -P ${LEGACY_RUN_CASE})
   if(NOT a_TIMEOUT)
     set(a_TIMEOUT 120)
   endif()
-  set_tests_properties(legacy.${name} PROPERTIES TIMEOUT ${a_TIMEOUT})
+  set_tests_properties(${a_PREFIX}.${name} PROPERTIES TIMEOUT ${a_TIMEOUT})
+  if(a_ENVIRONMENT)
+    set_tests_properties(${a_PREFIX}.${name} PROPERTIES ENVIRONMENT "${a_ENVIRONMENT}")
+  endif()
 endfunction()
 
 # Small helper programs: numeric comparison of two output files, the Sod plateau check.
@@ -77,12 +91,14 @@ legacy_case(shock_tube.linklist.book PROGRAM shock_tube_linklist INPUT 40 0
   FILES ${book_files} CLOSE_TO ${golden}/shock_tube RTOL 1e-6 ATOL 1e-12)
 # The original program's screen output at step 100 of the cavity, as its specification records
 # it, is an oracle independent of our golden files: statistics and monitored particle 1600.
-set(book_step100_regex
+set(LEGACY_CAVITY_STEP100_REGEX
   "current number of time step = +100 +current time= +4\\.99999989E-03"
   "Particle: +42 +maximal interactions: +20" "Particle: +1601 +minimal interactions: +9"
   "Average : +12\\.5979166" "Total pairs : +12094" "Particles with no interactions: +0"
   "0\\.224808E\\+01  0\\.000000E\\+00  -\\.995458E\\+01  -\\.770650E\\+01"
-  "0\\.987520E-03  0\\.648316E-06  -\\.770650E\\+01")
+  "0\\.987520E-03  0\\.648316E-06  -\\.770650E\\+01"
+  CACHE INTERNAL "the original's screen output at step 100 of the book cavity")
+set(book_step100_regex ${LEGACY_CAVITY_STEP100_REGEX})
 legacy_case(shear_cavity.direct.book PROGRAM shear_cavity_direct INPUT 500 0
   EXPECT_REGEX "search: direct_find" "density: summation, normalised" ${table_regex}
                ${book_step100_regex}
