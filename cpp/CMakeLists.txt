@@ -3,6 +3,7 @@ configure_file(include/bgrid/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/bg
 
 add_library(bgrid STATIC
   src/version.cpp
+  src/simd_isa.cpp
   src/kernel.cpp
   src/grid_layout.cpp
   src/bounding_grid.cpp

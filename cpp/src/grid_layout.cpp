@@ -79,6 +79,27 @@ GridLayout plan_layout(int dim, std::int64_t n, const Bounds& bounds, double rad
   return layout;
 }
 
+void choose_axis_order(int dim, const double* x, std::int64_t n, GridLayout& layout) {
+  constexpr std::int64_t kSamples = 4096;
+  std::array<std::int64_t, 3> changes{0, 0, 0};
+  if (n >= 2) {
+    const std::int64_t samples = std::min<std::int64_t>(kSamples, n - 1);
+    for (std::int64_t s = 0; s < samples; ++s) {
+      const std::int64_t j = s * (n - 1) / samples;
+      for (int d = 0; d < dim; ++d) {
+        const double last = layout.n[d] - 1;
+        changes[d] += cell_of(x[j * dim + d], layout.lo[d], layout.inv[d], last) !=
+                      cell_of(x[(j + 1) * dim + d], layout.lo[d], layout.inv[d], last);
+      }
+    }
+  }
+  // A stable insertion sort (std::stable_sort may allocate).
+  layout.order = {0, 1, 2};
+  for (int a = 1; a < dim; ++a)
+    for (int b = a; b > 0 && changes[layout.order[b]] > changes[layout.order[b - 1]]; --b)
+      std::swap(layout.order[b], layout.order[b - 1]);
+}
+
 void coarsen_layout(int dim, const Bounds& bounds, double cells, std::int64_t max_cells,
                     GridLayout& layout) {
   // Aim a little below the limit, since dropping empty rows makes the outcome approximate.

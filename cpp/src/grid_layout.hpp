@@ -40,6 +40,12 @@ std::int64_t max_cells(std::int64_t n);
 GridLayout plan_layout(int dim, std::int64_t n, const Bounds& bounds, double radius,
                        const int* requested);
 
+/**
+ * Orders the axes of the layout by how often consecutive particles (in their numbering) change
+ * cell along them, most often first, from a sample of the particles. Only speed depends on it.
+ */
+void choose_axis_order(int dim, const double* x, std::int64_t n, GridLayout& layout);
+
 /// Makes the cells coarser after build_grid() refused the layout (too many cells, or a reach
 /// of more than 255 cells). `cells` is the cell count that was too large (0 if unknown).
 void coarsen_layout(int dim, const Bounds& bounds, double cells, std::int64_t max_cells,

@@ -2,7 +2,6 @@
 // (dimension, kernel, h form, output) instantiation, serial or parallel.
 #include "bgrid/pair_finder.hpp"
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -15,8 +14,10 @@
 #include "buffer.hpp"
 #include "exact_radius.hpp"
 #include "grid_layout.hpp"
+#include "input_scan.hpp"
 #include "pair_search.hpp"
 #include "parallel.hpp"
+#include "simd_isa.hpp"
 
 namespace bgrid {
 namespace {
@@ -31,6 +32,10 @@ using detail::SearchOutput;
 // it saves. The output does not depend on it.
 constexpr std::int64_t kParallelSearchMin = 20000;
 constexpr std::int64_t kParallelGridMin = 50000;
+
+// From this many particles on, the pair list is far larger than the caches and is written with
+// streaming stores (see stream_store.hpp).
+constexpr std::int64_t kStreamingStoresMin = 1 << 17;
 
 // A parallel search works on blocks of consecutive particles, handed out dynamically; each
 // block's pairs go to an offset fixed by a prefix sum, so the schedule does not matter.
@@ -55,6 +60,8 @@ struct PairFinder::Impl {
   detail::GridStorage grid;
   Buffer<int> private_counts;
   Buffer<std::int64_t> block_pairs;
+  Buffer<double> scan_results;
+  Buffer<bool> scan_flags;
 
   Status fail(Status s, const char* format, ...) {
     va_list args;
@@ -65,7 +72,8 @@ struct PairFinder::Impl {
   }
 
   double bytes() const {
-    return grid.bytes() + static_cast<double>(private_counts.bytes() + block_pairs.bytes());
+    return grid.bytes() + static_cast<double>(private_counts.bytes() + block_pairs.bytes() +
+                                              scan_results.bytes() + scan_flags.bytes());
   }
 
   Status check_arguments(const Particles& p, int skf, const PairList& out) {
@@ -88,45 +96,53 @@ struct PairFinder::Impl {
     return Status::kOk;
   }
 
-  // The bounding box, after checking that every coordinate is finite.
+  // The bounding box, after checking that every coordinate is finite; in parallel for large n.
   template <int Dim>
-  Status scan_coordinates(const double* x, std::int64_t n, Bounds& b) {
-    using Vec = Eigen::Array<double, Dim, 1>;
-    const Eigen::Map<const Eigen::Matrix<double, Dim, Eigen::Dynamic>> X(x, Dim, n);
-    Vec lo = X.col(0).array(), hi = lo;
+  Status scan_coordinates(const double* x, std::int64_t n, int threads, Bounds& b) {
+    const int parts = n >= kParallelGridMin ? threads : 1;
+    double* part_bounds = scan_results.ensure(static_cast<std::size_t>(parts) * 2 * Dim);
+    bool* part_ok = scan_flags.ensure(static_cast<std::size_t>(parts));
+#pragma omp parallel num_threads(parts)
+    for (int part = detail::thread_index(); part < parts; part += detail::team_size()) {
+      std::int64_t j0, j1;
+      detail::split_range(n, parts, part, j0, j1);
+      double* lo = part_bounds + part * 2 * Dim;
+      part_ok[part] =
+          j1 <= j0 || detail::coordinate_bounds<Dim>(detail::active_isa(), x, j0, j1, lo, lo + Dim);
+      if (j1 <= j0)
+        for (int d = 0; d < Dim; ++d) lo[d] = lo[Dim + d] = x[d];
+    }
     bool finite = true;
-    for (std::int64_t j = 0; j < n; ++j) {
-      const Vec v = X.col(j).array();
-      finite = finite && v.isFinite().all();
-      lo = lo.min(v);
-      hi = hi.max(v);
+    for (int d = 0; d < Dim; ++d) b.lo[d] = b.hi[d] = x[d];
+    for (int part = 0; part < parts; ++part) {
+      finite = finite && part_ok[part];
+      for (int d = 0; d < Dim; ++d) {
+        b.lo[d] = std::min(b.lo[d], part_bounds[part * 2 * Dim + d]);
+        b.hi[d] = std::max(b.hi[d], part_bounds[part * 2 * Dim + Dim + d]);
+      }
     }
     if (!finite) {
       for (std::int64_t j = 0; j < n; ++j)
         for (int d = 0; d < Dim; ++d)
-          if (!std::isfinite(X(d, j)))
+          if (!std::isfinite(x[j * Dim + d]))
             return fail(Status::kNonFiniteCoordinate, "particle %lld: x(%d) is %s",
-                        static_cast<long long>(j + 1), d + 1, describe_nonfinite(X(d, j)));
+                        static_cast<long long>(j + 1), d + 1, describe_nonfinite(x[j * Dim + d]));
     }
-    for (int d = 0; d < Dim; ++d) {
-      b.lo[d] = lo[d];
-      b.hi[d] = hi[d];
-      b.max_abs = std::max({b.max_abs, std::fabs(lo[d]), std::fabs(hi[d])});
-    }
+    for (int d = 0; d < Dim; ++d)
+      b.max_abs = std::max({b.max_abs, std::fabs(b.lo[d]), std::fabs(b.hi[d])});
     return Status::kOk;
   }
 
   // Checks the smoothing lengths; finds the largest and whether they are all equal.
   Status scan_smoothing_lengths(const Particles& p, double& hmax, bool& uniform) {
-    const auto bad = [](double v) { return !(v > 0.0) || !std::isfinite(v); };
-    const auto what = [](double v) -> const char* {
+    const auto describe = [](double v) -> const char* {
       return std::isnan(v) ? "is NaN" : (std::isinf(v) ? (v > 0 ? "is +Inf" : "is -Inf") : nullptr);
     };
     if (p.nh == 1) {
       const double v = p.h[0];
-      if (bad(v)) {
-        if (what(v) != nullptr)
-          return fail(Status::kInvalidSmoothingLength, "h (one for all particles) %s", what(v));
+      if (!(v > 0.0) || !std::isfinite(v)) {
+        if (describe(v) != nullptr)
+          return fail(Status::kInvalidSmoothingLength, "h (one for all particles) %s", describe(v));
         return fail(Status::kInvalidSmoothingLength,
                     "h (one for all particles) = %g is not positive", v);
       }
@@ -135,38 +151,37 @@ struct PairFinder::Impl {
       return Status::kOk;
     }
     const double h0 = p.h[0];
-    double top = h0;
-    bool all_equal = true, all_good = true;
-    for (std::int64_t j = 0; j < p.n; ++j) {
-      const double v = p.h[j];
-      all_good = all_good && !bad(v);
-      all_equal = all_equal && v == h0;
-      top = std::max(top, v);
-    }
-    if (!all_good) {
+    bool valid = true, equal = true;
+    detail::smoothing_lengths(detail::active_isa(), p.h, 0, p.n, h0, hmax, valid, equal);
+    if (!valid) {
       for (std::int64_t j = 0; j < p.n; ++j) {
         const double v = p.h[j];
-        if (!bad(v)) continue;
-        if (what(v) != nullptr)
+        if (v > 0.0 && std::isfinite(v)) continue;
+        if (describe(v) != nullptr)
           return fail(Status::kInvalidSmoothingLength, "particle %lld: h %s",
-                      static_cast<long long>(j + 1), what(v));
+                      static_cast<long long>(j + 1), describe(v));
         return fail(Status::kInvalidSmoothingLength, "particle %lld: h = %g is not positive",
                     static_cast<long long>(j + 1), v);
       }
     }
-    hmax = top;
     // Equal h give hbar = (h + h)/2 = h exactly unless h + h overflows; then the uniform search
     // makes the same decisions and kernel calls as the per-pair one, only faster.
-    uniform = all_equal && std::isfinite(h0 + h0);
+    uniform = equal && std::isfinite(h0 + h0);
     return Status::kOk;
   }
 
   template <int Dim, KernelType Kind, bool kUniform, bool kKernel>
   std::int64_t search(const SearchInput& in, std::int64_t n, const SearchOutput& out, int* countiac,
                       int threads) {
-    using Search = detail::PairSearch<Dim, Kind, kUniform, kKernel>;
-    using Counter = detail::PairSearch<Dim, KernelType::kCubicSpline, kUniform, false>;
-    if (threads <= 1 || n < kParallelSearchMin) return Search::fill(in, 0, n, 0, out, countiac);
+    using Writer = detail::WriteSink<Dim, Kind, kUniform, kKernel>;
+    const detail::Isa isa = detail::active_isa();
+    const bool stream = n >= kStreamingStoresMin;
+    if (threads <= 1 || n < kParallelSearchMin) {
+      Writer sink(in, out, countiac, 0, stream);
+      detail::scan_particles<Dim, kUniform>(isa, in, 0, n, sink);
+      sink.finish();
+      return sink.k;
+    }
 
     // Counts per block (and countiac, with private columns per thread), a prefix sum over the
     // blocks, then every block fills its own slice of the output.
@@ -185,7 +200,9 @@ struct PairFinder::Impl {
       for (std::int64_t b = 0; b < blocks; ++b) {
         std::int64_t i0, i1;
         detail::split_range(n, static_cast<int>(blocks), static_cast<int>(b), i0, i1);
-        offset[b + 1] = Counter::count(in, i0, i1, counts);
+        detail::CountSink sink{counts};
+        detail::scan_particles<Dim, kUniform>(isa, in, i0, i1, sink);
+        offset[b + 1] = sink.total;
       }
 #pragma omp single
       {
@@ -198,7 +215,9 @@ struct PairFinder::Impl {
         for (std::int64_t b = 0; b < blocks; ++b) {
           std::int64_t i0, i1;
           detail::split_range(n, static_cast<int>(blocks), static_cast<int>(b), i0, i1);
-          Search::fill(in, i0, i1, offset[b], out, nullptr);
+          Writer sink(in, out, nullptr, offset[b], stream);
+          detail::scan_particles<Dim, kUniform>(isa, in, i0, i1, sink);
+          sink.finish();
         }
       }
 #pragma omp for schedule(static)
@@ -225,8 +244,9 @@ struct PairFinder::Impl {
   template <int Dim>
   Status find_dim(const Particles& p, int skf, PairList& out) {
     const std::int64_t n = p.n;
+    const int threads = thread_setting > 0 ? thread_setting : detail::default_threads();
     Bounds bounds;
-    if (Status s = scan_coordinates<Dim>(p.x, n, bounds); s != Status::kOk) return s;
+    if (Status s = scan_coordinates<Dim>(p.x, n, threads, bounds); s != Status::kOk) return s;
     double hmax = 0.0;
     bool uniform = false;
     if (Status s = scan_smoothing_lengths(p, hmax, uniform); s != Status::kOk) return s;
@@ -240,7 +260,6 @@ struct PairFinder::Impl {
 
     const KernelType kind = static_cast<KernelType>(skf);
     const double scale = support_scale(kind);
-    const int threads = thread_setting > 0 ? thread_setting : detail::default_threads();
     const int grid_parts = n >= kParallelGridMin ? threads : 1;
 
     const std::array<int, 3>& req = requested[Dim - 1];
@@ -250,6 +269,7 @@ struct PairFinder::Impl {
         detail::plan_layout(Dim, n, bounds, scale * hmax, automatic ? nullptr : req.data());
     const std::int64_t max_cells = detail::max_cells(n);
     for (;;) {
+      detail::choose_axis_order(Dim, p.x, n, layout);
       double needed = 0.0;
       if (detail::build_grid<Dim>(p.x, n, layout, max_cells, grid_parts, grid, needed)) break;
       detail::coarsen_layout(Dim, bounds, needed, max_cells, layout);
@@ -257,15 +277,15 @@ struct PairFinder::Impl {
     for (int d = 0; d < Dim; ++d) used[d] = layout.n[d];
 
     SearchInput in;
-    in.x = p.x;
-    in.h = p.h;
+    in.filter.x = p.x;
+    in.filter.h = p.h;
+    in.filter.scale = scale;
+    in.filter.threshold = uniform ? detail::sqrt_threshold(scale * p.h[0]) : 0.0;
+    in.filter.outer = grid.outer.data();
     in.h0 = p.h[0];
-    in.scale = scale;
-    in.threshold = uniform ? detail::sqrt_threshold(scale * in.h0) : 0.0;
     in.inner = grid.inner.data();
     in.pos = grid.pos.data();
-    in.start = grid.start.data();
-    in.outer = grid.outer.data();
+    in.end = grid.end.data();
     SearchOutput so;
     so.capacity = out.capacity;
     so.pair_i = out.pair_i;

@@ -1,5 +1,5 @@
 // The hot loop: for each particle i, test the candidates after i in the outer list of its inner
-// cell, and write the accepted pairs with their kernel values in canonical order.
+// cell, and hand the accepted pairs, in canonical order, to a sink that writes or counts them.
 #ifndef BGRID_SRC_PAIR_SEARCH_HPP
 #define BGRID_SRC_PAIR_SEARCH_HPP
 
@@ -8,20 +8,20 @@
 #include <cstdint>
 
 #include "bgrid/kernel.hpp"
+#include "candidate_filter.hpp"
+#include "kernel_batch.hpp"
+#include "simd_isa.hpp"
+#include "stream_store.hpp"
 
 namespace bgrid::detail {
 
 /// What the search reads: the particles and the grid.
 struct SearchInput {
-  const double* x = nullptr;  // x(dim, n)
-  const double* h = nullptr;  // per-particle h (variable-h searches only)
-  double h0 = 0.0;            // the one h (uniform-h searches only)
-  double scale = 0.0;         // scale_k
-  double threshold = 0.0;     // uniform h: accept r2 < threshold (= sqrt(r2) < scale*h0)
-  const std::int32_t* inner = nullptr;
-  const std::int32_t* pos = nullptr;
-  const std::int64_t* start = nullptr;
-  const std::int32_t* outer = nullptr;
+  FilterInput filter;                   // coordinates, h, the radius test, the outer lists
+  double h0 = 0.0;                      // the one h (uniform-h searches only)
+  const std::int32_t* inner = nullptr;  // per particle: its inner cell
+  const std::int64_t* pos = nullptr;    // per particle: its position in its own outer list
+  const std::int64_t* end = nullptr;    // per cell: one past the end of its outer list
 };
 
 /// Where the search writes: the caller's pair list.
@@ -33,149 +33,159 @@ struct SearchOutput {
   double* dwdx = nullptr;
 };
 
-/// Pairs per batch: accepted candidates are gathered and their kernels evaluated together, in a
-/// loop without branches that the compiler vectorises.
-constexpr int kBatch = 256;
+/// Runs the filter of instruction set I over particles [i0, i1) and calls sink(batch) whenever
+/// the batch is full, and once at the end.
+template <Isa I, int Dim, bool kUniform, class Sink>
+inline void scan_body(const SearchInput& in, std::int64_t i0, std::int64_t i1, Sink& sink) {
+  Batch b;
+  const double* x = in.filter.x;
+  for (std::int64_t i = i0; i < i1; ++i) {
+    double xi[Dim];
+    for (int d = 0; d < Dim; ++d) xi[d] = x[i * Dim + d];
+    const double hi = kUniform ? 0.0 : in.filter.h[i];
+    std::int64_t p = in.pos[i] + 1;
+    const std::int64_t end = in.end[in.inner[i]];
+    std::int64_t accepted = -b.m;  // pairs of i: the batch growth, across flushes
+    while (p < end) {
+      const std::int64_t stop = std::min<std::int64_t>(end, p + (kBatch - b.m));
+      filter_candidates<I, Dim, kUniform>(in.filter, static_cast<std::int32_t>(i), xi, hi, p, stop,
+                                          b);
+      p = stop;
+      if (b.m == kBatch) {
+        accepted += b.m;
+        sink(b);
+        b.m = 0;
+      }
+    }
+    sink.row(i, accepted + b.m);
+  }
+  if (b.m > 0) sink(b);
+}
+
+// One entry point per instruction set; `flatten` inlines the filter, the sink and the kernel
+// batch into it, so that all of them are compiled for that instruction set.
+template <int Dim, bool kUniform, class Sink>
+BGRID_FLATTEN void scan_generic(const SearchInput& in, std::int64_t i0, std::int64_t i1,
+                                Sink& sink) {
+  scan_body<Isa::kGeneric, Dim, kUniform>(in, i0, i1, sink);
+}
+
+#if BGRID_X86_SIMD
+template <int Dim, bool kUniform, class Sink>
+BGRID_FLATTEN BGRID_TARGET_AVX2 void scan_avx2(const SearchInput& in, std::int64_t i0,
+                                               std::int64_t i1, Sink& sink) {
+  scan_body<Isa::kAvx2, Dim, kUniform>(in, i0, i1, sink);
+}
+
+template <int Dim, bool kUniform, class Sink>
+BGRID_FLATTEN BGRID_TARGET_AVX512 void scan_avx512(const SearchInput& in, std::int64_t i0,
+                                                   std::int64_t i1, Sink& sink) {
+  scan_body<Isa::kAvx512, Dim, kUniform>(in, i0, i1, sink);
+}
+#endif
+
+/// The search of particles [i0, i1) with the instruction set `isa`.
+template <int Dim, bool kUniform, class Sink>
+void scan_particles(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1, Sink& sink) {
+#if BGRID_X86_SIMD
+  if (isa == Isa::kAvx512) return scan_avx512<Dim, kUniform>(in, i0, i1, sink);
+  if (isa == Isa::kAvx2) return scan_avx2<Dim, kUniform>(in, i0, i1, sink);
+#endif
+  (void)isa;
+  scan_generic<Dim, kUniform>(in, i0, i1, sink);
+}
+
+// A sink takes the batches (operator()) and, after each particle i, the number of its pairs
+// (row()). Counting a row at once, rather than once per pair, avoids a chain of increments of
+// one counter.
+
+/// Counts pairs, adding each to counts[i] and counts[j] (a countiac or a thread's part of it).
+struct CountSink {
+  int* counts;
+  std::int64_t total = 0;
+  inline void operator()(const Batch& b) {
+    for (int e = 0; e < b.m; ++e) ++counts[b.j[e]];
+    total += b.m;
+  }
+  inline void row(std::int64_t i, std::int64_t pairs) { counts[i] += static_cast<int>(pairs); }
+};
 
 /**
- * The pair search of one dimension and kernel, for a uniform h (the link_list form, or a
- * per-particle h whose values are all equal) or a per-pair mean h, with or without kernel values.
+ * Writes pairs from position k of the output, never past its capacity (the rest is only
+ * counted), with kernel values when kKernel, and adds them to countiac when it is not null.
  */
 template <int Dim, KernelType Kind, bool kUniform, bool kKernel>
-struct PairSearch {
+struct WriteSink {
   using Kernel = LiuKernel<Dim, Kind>;
+  const SearchInput& in;
+  const SearchOutput& out;
+  int* countiac;
+  std::int64_t k;
+  bool stream;  // streaming stores (large outputs); finish() must be called after the last batch
+  KernelFactors uniform_factors{};
 
-  // The exact legacy test for one candidate; also yields dx, r2 and, for variable h, hbar.
-  static inline bool accept(const SearchInput& in, const double* xi, double hi, std::int32_t j,
-                            double* dx, double& r2, double& hbar) {
-    const double* xj = in.x + static_cast<std::int64_t>(j) * Dim;
-    dx[0] = xi[0] - xj[0];
-    r2 = dx[0] * dx[0];
-    if constexpr (Dim >= 2) {
-      dx[1] = xi[1] - xj[1];
-      r2 = r2 + dx[1] * dx[1];
-    }
-    if constexpr (Dim >= 3) {
-      dx[2] = xi[2] - xj[2];
-      r2 = r2 + dx[2] * dx[2];
-    }
-    if constexpr (kUniform) {
-      (void)hi;
-      (void)hbar;
-      return r2 < in.threshold;
-    } else {
-      hbar = (hi + in.h[j]) * 0.5;
-      return std::sqrt(r2) < in.scale * hbar;
-    }
+  WriteSink(const SearchInput& input, const SearchOutput& output, int* counts, std::int64_t k0,
+            bool streaming)
+      : in(input), out(output), countiac(counts), k(k0), stream(streaming) {
+    if constexpr (kUniform && kKernel) uniform_factors = Kernel::factors(in.h0);
   }
 
-  /**
-   * Writes the pairs of particles [i0, i1) from position k0 of the output, never past its
-   * capacity, and adds them to countiac when it is not null. Returns the number of pairs found
-   * (also those that did not fit).
-   */
-  static std::int64_t fill(const SearchInput& in, std::int64_t i0, std::int64_t i1, std::int64_t k0,
-                           const SearchOutput& out, int* countiac) {
-    alignas(64) std::int32_t bi[kBatch];
-    alignas(64) std::int32_t bj[kBatch];
-    alignas(64) double bdx[Dim][kBatch];
-    alignas(64) double br2[kBatch];
-    alignas(64) double bh[kUniform ? 1 : kBatch];
-    KernelFactors uniform_factors{};
-    if constexpr (kUniform && kKernel) uniform_factors = Kernel::factors(in.h0);
-
-    std::int64_t k = k0;
-    int m = 0;
-    auto flush = [&]() {
-      const std::int64_t room = std::max<std::int64_t>(0, out.capacity - k);
-      const int mw = static_cast<int>(std::min<std::int64_t>(m, room));
+  inline void operator()(const Batch& b) {
+    const std::int64_t room = std::max<std::int64_t>(0, out.capacity - k);
+    const int mw = static_cast<int>(std::min<std::int64_t>(b.m, room));
+    if (stream) {
+      alignas(64) int pi[kBatch], pj[kBatch];
+      for (int e = 0; e < mw; ++e) {
+        pi[e] = b.i[e] + 1;
+        pj[e] = b.j[e] + 1;
+      }
+      stream_copy(out.pair_i + k, pi, mw);
+      stream_copy(out.pair_j + k, pj, mw);
+      if constexpr (kKernel) {
+        alignas(64) double w[kBatch], dwdx[Dim * kBatch];
+        evaluate(b, mw, w, dwdx);
+        stream_copy(out.w + k, w, mw);
+        stream_copy(out.dwdx + k * Dim, dwdx, mw * Dim);
+      }
+    } else {
       int* pi = out.pair_i + k;
       int* pj = out.pair_j + k;
       for (int e = 0; e < mw; ++e) {
-        pi[e] = bi[e] + 1;
-        pj[e] = bj[e] + 1;
+        pi[e] = b.i[e] + 1;
+        pj[e] = b.j[e] + 1;
       }
-      if constexpr (kKernel) {
-        double* w = out.w + k;
-        double* dwdx = out.dwdx + k * Dim;
-        for (int e = 0; e < mw; ++e) {
-          const double r = std::sqrt(br2[e]);
-          KernelFactors f;
-          if constexpr (kUniform) {
-            f = uniform_factors;
-          } else {
-            f = Kernel::factors(bh[e]);
-          }
-          double we, c;
-          int form;
-          Kernel::value(r, f, we, c, form);
-          w[e] = we;
-          for (int d = 0; d < Dim; ++d)
-            dwdx[e * Dim + d] = Kernel::gradient(c, form, bdx[d][e], r, f);
-        }
-      }
-      if (countiac != nullptr) {
-        for (int e = 0; e < m; ++e) {
-          ++countiac[bi[e]];
-          ++countiac[bj[e]];
-        }
-      }
-      k += m;
-      m = 0;
-    };
-
-    for (std::int64_t i = i0; i < i1; ++i) {
-      double xi[Dim];
-      for (int d = 0; d < Dim; ++d) xi[d] = in.x[i * Dim + d];
-      const double hi = kUniform ? 0.0 : in.h[i];
-      const std::int32_t cell = in.inner[i];
-      std::int64_t p = in.start[cell] + in.pos[i] + 1;
-      const std::int64_t end = in.start[cell + 1];
-      while (p < end) {
-        const std::int64_t stop = std::min<std::int64_t>(end, p + (kBatch - m));
-        for (; p < stop; ++p) {
-          const std::int32_t j = in.outer[p];
-          double dx[Dim], r2, hbar;
-          const bool ok = accept(in, xi, hi, j, dx, r2, hbar);
-          // Store unconditionally and advance only on acceptance: no unpredictable branch.
-          bi[m] = static_cast<std::int32_t>(i);
-          bj[m] = j;
-          for (int d = 0; d < Dim; ++d) bdx[d][m] = dx[d];
-          br2[m] = r2;
-          if constexpr (!kUniform) bh[m] = hbar;
-          m += ok ? 1 : 0;
-        }
-        if (m == kBatch) flush();
-      }
+      if constexpr (kKernel) evaluate(b, mw, out.w + k, out.dwdx + k * Dim);
     }
-    flush();
-    return k - k0;
+    if (countiac != nullptr) {
+      for (int e = 0; e < b.m; ++e) ++countiac[b.j[e]];
+    }
+    k += b.m;
   }
 
-  /**
-   * Counts the pairs of particles [i0, i1) without writing them, adding each pair to
-   * counts[i] and counts[j] (a countiac, or a thread's private part of it).
-   */
-  static std::int64_t count(const SearchInput& in, std::int64_t i0, std::int64_t i1, int* counts) {
-    std::int64_t total = 0;
-    for (std::int64_t i = i0; i < i1; ++i) {
-      double xi[Dim];
-      for (int d = 0; d < Dim; ++d) xi[d] = in.x[i * Dim + d];
-      const double hi = kUniform ? 0.0 : in.h[i];
-      const std::int32_t cell = in.inner[i];
-      const std::int64_t end = in.start[cell + 1];
-      int row = 0;
-      for (std::int64_t p = in.start[cell] + in.pos[i] + 1; p < end; ++p) {
-        const std::int32_t j = in.outer[p];
-        double dx[Dim], r2, hbar;
-        const int ok = accept(in, xi, hi, j, dx, r2, hbar) ? 1 : 0;
-        counts[j] += ok;
-        row += ok;
-      }
-      counts[i] += row;
-      total += row;
+  inline void row(std::int64_t i, std::int64_t pairs) {
+    if (countiac != nullptr) countiac[i] += static_cast<int>(pairs);
+  }
+
+  void finish() const {
+    if (stream) stream_fence();
+  }
+
+  // The kernels of the first mw pairs of the batch. dx and r2 are recomputed with the same
+  // operations as in the filter, which is cheaper than storing them for every candidate; the
+  // gather comes first, so that the arithmetic runs on plain arrays.
+  inline void evaluate(const Batch& b, int mw, double* w, double* dwdx) const {
+    alignas(64) double dx[Dim][kBatch];
+    alignas(64) double r2[kBatch];
+    alignas(64) double hbar[kBatch];
+    const double* x = in.filter.x;
+    for (int e = 0; e < mw; ++e) {
+      const std::int64_t i = b.i[e], j = b.j[e];
+      double d[Dim];
+      r2[e] = squared_distance<Dim>(x + i * Dim, x + j * Dim, d);
+      for (int a = 0; a < Dim; ++a) dx[a][e] = d[a];
+      if constexpr (!kUniform) hbar[e] = (in.filter.h[i] + in.filter.h[j]) * 0.5;
     }
-    return total;
+    kernel_batch<Dim, Kind, kUniform, kBatch>(mw, dx, r2, hbar, uniform_factors, w, dwdx);
   }
 };
 

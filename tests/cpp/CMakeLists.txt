@@ -7,10 +7,11 @@ add_executable(bgrid_cpp_tests
   exact_radius_test.cpp
   pair_finder_test.cpp
   edge_cases_test.cpp
-  c_api_test.cpp)
+  c_api_test.cpp
+  simd_isa_test.cpp)
 target_include_directories(bgrid_cpp_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}
-  ${PROJECT_SOURCE_DIR}/cpp/src)  # internal headers under test (exact_radius.hpp)
+  ${PROJECT_SOURCE_DIR}/cpp/src)  # internal headers under test (exact_radius, simd_isa)
 target_link_libraries(bgrid_cpp_tests PRIVATE
   bgrid GTest::gtest_main bgrid_warnings bgrid_exact_fp bgrid_native)
 gtest_discover_tests(bgrid_cpp_tests DISCOVERY_TIMEOUT 60)

@@ -123,7 +123,10 @@ struct LiuKernel {
    * @brief W and the scalar from which the gradient follows, for distance r.
    *
    * Written without branches (except the Gaussian's exp), so that a loop over pairs vectorises;
-   * each lane still rounds exactly like the scalar Fortran.
+   * each lane still rounds exactly like the scalar Fortran. Where the branches of the Fortran
+   * divide different numerators by different denominators, the numerator and denominator are
+   * selected first and divided once: the quotient of the selected operands is the same correctly
+   * rounded number.
    *
    * @param r     distance |x_i - x_j|
    * @param f     the constants for the h in use
@@ -134,28 +137,29 @@ struct LiuKernel {
   static inline void value(double r, const KernelFactors& f, double& w, double& c, int& form) {
     const double q = r / f.h;
     if constexpr (Kind == KernelType::kCubicSpline) {
-      const bool b1 = q >= 0.0 && q <= 1.0;
-      const bool b2 = q > 1.0 && q <= 2.0;
+      const bool b1 = (q >= 0.0) & (q <= 1.0);
+      const bool b2 = (q > 1.0) & (q <= 2.0);
       const double qq = q * q;
       const double w1 = ((kernel_constants::kTwoThirds - qq) + (q * qq) * 0.5) * f.factor;
-      const double c1 = ((q * 1.5 - 2.0) * f.factor) / f.h2;
       const double t = 2.0 - q;
       const double tt = t * t;
       const double w2 = f.f6 * (t * tt);
-      // Fortran: -(((f6*3)*t**2)/h * (dx/r)); the negation is exact, so it moves onto c.
-      const double c2 = -((f.f6x3 * tt) / f.h);
+      // Inner: ((q*1.5 - 2)*factor)/h**2. Outer: -(((f6*3)*t**2)/h * (dx/r)); the negation is
+      // exact, so it moves onto the numerator.
+      const double num = b1 ? (q * 1.5 - 2.0) * f.factor : -(f.f6x3 * tt);
+      c = num / (b1 ? f.h2 : f.h);
       w = b1 ? w1 : (b2 ? w2 : 0.0);
-      c = b1 ? c1 : (b2 ? c2 : 0.0);
       form = b1 ? kInner : (b2 ? kOuter : kZero);
     } else if constexpr (Kind == KernelType::kGaussian) {
-      const bool b = q >= 0.0 && q <= 3.0;
-      w = b ? std::exp(-(q * q)) * f.factor : 0.0;
+      const bool b = (q >= 0.0) & (q <= 3.0);
+      const double e = std::exp(-(q * q));
+      w = b ? e * f.factor : 0.0;
       c = w;  // dwdx(d) = w * (-(((dx(d)*2)/h)/h)): no common factor beyond w
       form = b ? kInner : kZero;
     } else {
-      const bool b1 = q >= 0.0 && q <= 1.0;
-      const bool b2 = q > 1.0 && q <= 2.0;
-      const bool b3 = q > 2.0 && q <= 3.0;
+      const bool b1 = (q >= 0.0) & (q <= 1.0);
+      const bool b2 = (q > 1.0) & (q <= 2.0);
+      const bool b3 = (q > 2.0) & (q <= 3.0);
       const double a = 3.0 - q, b = 2.0 - q, e = 1.0 - q;
       const double a2 = a * a, bb = b * b, e2 = e * e;
       const double a5 = a2 * (a * a2), b5 = bb * (b * bb), e5 = e2 * (e * e2);
@@ -163,13 +167,14 @@ struct LiuKernel {
       const double w1 = ((a5 - b5 * 6.0) + e5 * 15.0) * f.factor;
       const double w2 = (a5 - b5 * 6.0) * f.factor;
       const double w3 = a5 * f.factor;
-      // Inner gradient: factor * ((poly / h**2) * dx); gradient() multiplies by factor last.
-      const double c1 = ((q * 120.0 - 120.0) - (q * q) * 50.0) / f.h2;
-      const double c2 = ((b4 * 30.0 - a4 * 5.0) * f.factor) / f.h;
-      const double c3 = ((-(a4 * 5.0)) * f.factor) / f.h;
+      // Inner: factor * ((poly / h**2) * dx), the factor applied in gradient(). Outer:
+      // ((poly' * factor) / h) * (dx / r).
+      const double poly = (q * 120.0 - 120.0) - (q * q) * 50.0;
+      const double num =
+          b1 ? poly : (b2 ? (b4 * 30.0 - a4 * 5.0) * f.factor : (-(a4 * 5.0)) * f.factor);
+      c = num / (b1 ? f.h2 : f.h);
       w = b1 ? w1 : (b2 ? w2 : (b3 ? w3 : 0.0));
-      c = b1 ? c1 : (b2 ? c2 : (b3 ? c3 : 0.0));
-      form = b1 ? kInner : ((b2 || b3) ? kOuter : kZero);
+      form = b1 ? kInner : ((b2 | b3) ? kOuter : kZero);
     }
   }
 
@@ -182,16 +187,20 @@ struct LiuKernel {
    * - +0 outside the support.
    */
   static inline double gradient(double c, int form, double dx, double r, const KernelFactors& f) {
-    double g_in;
+    // Every operand is computed unconditionally and only then selected: a division under a
+    // condition would keep the compiler from vectorising the loop (it may not speculate it).
+    double g;
     if constexpr (Kind == KernelType::kCubicSpline) {
-      g_in = c * dx;
+      const double dx_r = dx / r;
+      g = c * (form == kInner ? dx : dx_r);
     } else if constexpr (Kind == KernelType::kGaussian) {
-      g_in = c * (-(((dx * 2.0) / f.h) / f.h));
+      g = c * (-(((dx * 2.0) / f.h) / f.h));
     } else {
-      g_in = (c * dx) * f.factor;
+      const double g_in = (c * dx) * f.factor;
+      const double g_out = c * (dx / r);
+      g = form == kInner ? g_in : g_out;
     }
-    const double g_out = c * (dx / r);
-    return form == kInner ? g_in : (form == kOuter ? g_out : 0.0);
+    return form == kZero ? 0.0 : g;
   }
 
   /// W(r, h) and dW/dx_i for one pair, exactly as the legacy `kernel(r, dx, hsml, w, dwdx)`.

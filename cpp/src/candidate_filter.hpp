@@ -1,0 +1,228 @@
+// The candidate test of the hot loop, in a portable form and with AVX2 and AVX-512 intrinsics.
+//
+// Each variant takes candidates outer[p, stop) of particle i, decides the legacy test exactly
+// (r2 summed in the legacy order, compared with the exact threshold, or sqrt(r2) < scale*hbar for
+// variable h) and appends the accepted ones, in order, to the batch. The vector variants do the
+// same IEEE operations per lane; they only replace the scalar compaction by a compress.
+#ifndef BGRID_SRC_CANDIDATE_FILTER_HPP
+#define BGRID_SRC_CANDIDATE_FILTER_HPP
+
+#include <cmath>
+#include <cstdint>
+
+#include "simd_isa.hpp"
+
+#if BGRID_X86_SIMD
+#include <immintrin.h>
+#endif
+
+namespace bgrid::detail {
+
+/// Pairs per batch: accepted candidates are gathered, then their kernels are evaluated together.
+constexpr int kBatch = 256;
+/// Room after the batch for the full-width stores of the vector filters.
+constexpr int kBatchSlack = 8;
+
+/// Accepted pairs (0-based i, j) in canonical order.
+struct Batch {
+  int m = 0;
+  alignas(64) std::int32_t i[kBatch + kBatchSlack];
+  alignas(64) std::int32_t j[kBatch + kBatchSlack];
+};
+
+/// What the filter needs to know about the particles.
+struct FilterInput {
+  const double* x = nullptr;  // x(dim, n)
+  const double* h = nullptr;  // per-particle h (variable-h searches only)
+  double scale = 0.0;         // scale_k
+  double threshold = 0.0;     // uniform h: accept r2 < threshold (= sqrt(r2) < scale*h)
+  const std::int32_t* outer = nullptr;
+};
+
+/// r2 of a pair, summed in the legacy order; dx receives x_i - x_j.
+template <int Dim>
+inline double squared_distance(const double* xi, const double* xj, double* dx) {
+  dx[0] = xi[0] - xj[0];
+  double r2 = dx[0] * dx[0];
+  if constexpr (Dim >= 2) {
+    dx[1] = xi[1] - xj[1];
+    r2 = r2 + dx[1] * dx[1];
+  }
+  if constexpr (Dim >= 3) {
+    dx[2] = xi[2] - xj[2];
+    r2 = r2 + dx[2] * dx[2];
+  }
+  return r2;
+}
+
+/// The portable filter: every candidate is stored and the count advances only on acceptance,
+/// so the loop has no unpredictable branch.
+template <int Dim, bool kUniform>
+inline void filter_generic(const FilterInput& in, std::int32_t i, const double* xi, double hi,
+                           std::int64_t p, std::int64_t stop, Batch& b) {
+  int m = b.m;
+  for (; p < stop; ++p) {
+    const std::int32_t j = in.outer[p];
+    double dx[Dim];
+    const double r2 = squared_distance<Dim>(xi, in.x + static_cast<std::int64_t>(j) * Dim, dx);
+    bool ok;
+    if constexpr (kUniform) {
+      (void)hi;
+      ok = r2 < in.threshold;
+    } else {
+      ok = std::sqrt(r2) < in.scale * ((hi + in.h[j]) * 0.5);
+    }
+    b.i[m] = i;
+    b.j[m] = j;
+    m += ok ? 1 : 0;
+  }
+  b.m = m;
+}
+
+#if BGRID_X86_SIMD
+
+/// Four candidates at a time: gathers, the test, and a compress through a shuffle table.
+template <int Dim, bool kUniform>
+BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i, const double* xi,
+                                          double hi, std::int64_t p, std::int64_t stop, Batch& b) {
+  // Byte shuffles that move the selected 32-bit lanes of a 4-lane mask to the front.
+  alignas(16) static const std::int8_t kCompress[16][16] = {
+      {-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1},
+      {0, 1, 2, 3, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1},
+      {4, 5, 6, 7, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1},
+      {0, 1, 2, 3, 4, 5, 6, 7, -1, -1, -1, -1, -1, -1, -1, -1},
+      {8, 9, 10, 11, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1},
+      {0, 1, 2, 3, 8, 9, 10, 11, -1, -1, -1, -1, -1, -1, -1, -1},
+      {4, 5, 6, 7, 8, 9, 10, 11, -1, -1, -1, -1, -1, -1, -1, -1},
+      {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, -1, -1, -1, -1},
+      {12, 13, 14, 15, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1},
+      {0, 1, 2, 3, 12, 13, 14, 15, -1, -1, -1, -1, -1, -1, -1, -1},
+      {4, 5, 6, 7, 12, 13, 14, 15, -1, -1, -1, -1, -1, -1, -1, -1},
+      {0, 1, 2, 3, 4, 5, 6, 7, 12, 13, 14, 15, -1, -1, -1, -1},
+      {8, 9, 10, 11, 12, 13, 14, 15, -1, -1, -1, -1, -1, -1, -1, -1},
+      {0, 1, 2, 3, 8, 9, 10, 11, 12, 13, 14, 15, -1, -1, -1, -1},
+      {4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, -1, -1, -1, -1},
+      {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15}};
+  __m256d vxi[Dim];
+  for (int d = 0; d < Dim; ++d) vxi[d] = _mm256_set1_pd(xi[d]);
+  const __m256d threshold = _mm256_set1_pd(in.threshold);
+  const __m256d vhi = _mm256_set1_pd(hi), half = _mm256_set1_pd(0.5);
+  const __m256d scale = _mm256_set1_pd(in.scale);
+  const __m128i vi = _mm_set1_epi32(i);
+  int m = b.m;
+  // Full vectors, then one masked vector for the last 1..3 candidates.
+  const __m128i lane = _mm_set_epi32(3, 2, 1, 0);
+  for (; p < stop; p += 4) {
+    const std::int64_t left = stop - p;
+    const __m128i live32 =
+        _mm_cmpgt_epi32(_mm_set1_epi32(left >= 4 ? 4 : static_cast<int>(left)), lane);
+    const __m256d live = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(live32));
+    const __m128i j = _mm_maskload_epi32(in.outer + p, live32);
+    __m256i idx = _mm256_cvtepi32_epi64(j);
+    if constexpr (Dim == 2) idx = _mm256_add_epi64(idx, idx);
+    if constexpr (Dim == 3) idx = _mm256_add_epi64(idx, _mm256_add_epi64(idx, idx));
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d d0 = _mm256_sub_pd(vxi[0], _mm256_mask_i64gather_pd(zero, in.x, idx, live, 8));
+    __m256d r2 = _mm256_mul_pd(d0, d0);
+    if constexpr (Dim >= 2) {
+      const __m256d d1 =
+          _mm256_sub_pd(vxi[1], _mm256_mask_i64gather_pd(zero, in.x + 1, idx, live, 8));
+      r2 = _mm256_add_pd(r2, _mm256_mul_pd(d1, d1));
+    }
+    if constexpr (Dim >= 3) {
+      const __m256d d2 =
+          _mm256_sub_pd(vxi[2], _mm256_mask_i64gather_pd(zero, in.x + 2, idx, live, 8));
+      r2 = _mm256_add_pd(r2, _mm256_mul_pd(d2, d2));
+    }
+    __m256d ok;
+    if constexpr (kUniform) {
+      ok = _mm256_cmp_pd(r2, threshold, _CMP_LT_OQ);
+    } else {
+      const __m256d hj = _mm256_mask_i32gather_pd(zero, in.h, j, live, 8);
+      const __m256d radius = _mm256_mul_pd(scale, _mm256_mul_pd(_mm256_add_pd(vhi, hj), half));
+      ok = _mm256_cmp_pd(_mm256_sqrt_pd(r2), radius, _CMP_LT_OQ);
+    }
+    const int mask = _mm256_movemask_pd(_mm256_and_pd(ok, live));
+    const __m128i packed =
+        _mm_shuffle_epi8(j, _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress[mask])));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(b.j + m), packed);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(b.i + m), vi);
+    m += __builtin_popcount(static_cast<unsigned>(mask));
+  }
+  b.m = m;
+}
+
+/// Eight candidates at a time: gathers, the test into a mask, and a compress.
+template <int Dim, bool kUniform>
+BGRID_TARGET_AVX512 inline void filter_avx512(const FilterInput& in, std::int32_t i,
+                                              const double* xi, double hi, std::int64_t p,
+                                              std::int64_t stop, Batch& b) {
+  __m512d vxi[Dim];
+  for (int d = 0; d < Dim; ++d) vxi[d] = _mm512_set1_pd(xi[d]);
+  const __m512d threshold = _mm512_set1_pd(in.threshold);
+  const __m512d vhi = _mm512_set1_pd(hi), half = _mm512_set1_pd(0.5);
+  const __m512d scale = _mm512_set1_pd(in.scale);
+  const __m256i vi = _mm256_set1_epi32(i);
+  // The masked forms with a defined source: the plain ones leave GCC 12 warning about the
+  // undefined source register in its own headers.
+  const __mmask8 all = 0xFF;
+  const __m512d zero = _mm512_setzero_pd();
+  int m = b.m;
+  // Full vectors, then one masked vector for the last 1..7 candidates (masked loads and gathers
+  // do not touch the lanes that are off).
+  for (; p < stop; p += 8) {
+    const std::int64_t left = stop - p;
+    const __mmask8 live = left >= 8 ? all : static_cast<__mmask8>((1u << left) - 1u);
+    const __m256i j = _mm256_maskz_loadu_epi32(live, in.outer + p);
+    __m512i idx = _mm512_maskz_cvtepi32_epi64(all, j);
+    if constexpr (Dim == 2) idx = _mm512_add_epi64(idx, idx);
+    if constexpr (Dim == 3) idx = _mm512_add_epi64(idx, _mm512_add_epi64(idx, idx));
+    const __m512d d0 = _mm512_sub_pd(vxi[0], _mm512_mask_i64gather_pd(zero, live, idx, in.x, 8));
+    __m512d r2 = _mm512_mul_pd(d0, d0);
+    if constexpr (Dim >= 2) {
+      const __m512d d1 =
+          _mm512_sub_pd(vxi[1], _mm512_mask_i64gather_pd(zero, live, idx, in.x + 1, 8));
+      r2 = _mm512_add_pd(r2, _mm512_mul_pd(d1, d1));
+    }
+    if constexpr (Dim >= 3) {
+      const __m512d d2 =
+          _mm512_sub_pd(vxi[2], _mm512_mask_i64gather_pd(zero, live, idx, in.x + 2, 8));
+      r2 = _mm512_add_pd(r2, _mm512_mul_pd(d2, d2));
+    }
+    __mmask8 ok;
+    if constexpr (kUniform) {
+      ok = _mm512_mask_cmp_pd_mask(live, r2, threshold, _CMP_LT_OQ);
+    } else {
+      const __m512d hj = _mm512_mask_i32gather_pd(zero, live, j, in.h, 8);
+      const __m512d radius = _mm512_mul_pd(scale, _mm512_mul_pd(_mm512_add_pd(vhi, hj), half));
+      ok = _mm512_mask_cmp_pd_mask(live, _mm512_maskz_sqrt_pd(all, r2), radius, _CMP_LT_OQ);
+    }
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.j + m), _mm256_maskz_compress_epi32(ok, j));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.i + m), vi);
+    m += __builtin_popcount(static_cast<unsigned>(ok));
+  }
+  b.m = m;
+}
+
+#endif  // BGRID_X86_SIMD
+
+/// The filter of instruction set I.
+template <Isa I, int Dim, bool kUniform>
+inline void filter_candidates(const FilterInput& in, std::int32_t i, const double* xi, double hi,
+                              std::int64_t p, std::int64_t stop, Batch& b) {
+#if BGRID_X86_SIMD
+  if constexpr (I == Isa::kAvx512) {
+    filter_avx512<Dim, kUniform>(in, i, xi, hi, p, stop, b);
+  } else if constexpr (I == Isa::kAvx2) {
+    filter_avx2<Dim, kUniform>(in, i, xi, hi, p, stop, b);
+  } else {
+    filter_generic<Dim, kUniform>(in, i, xi, hi, p, stop, b);
+  }
+#else
+  filter_generic<Dim, kUniform>(in, i, xi, hi, p, stop, b);
+#endif
+}
+
+}  // namespace bgrid::detail
+
+#endif  // BGRID_SRC_CANDIDATE_FILTER_HPP

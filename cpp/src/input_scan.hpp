@@ -1,0 +1,135 @@
+// One pass over the caller's coordinates (or smoothing lengths): bounds and validity, four
+// values at a time with vector extensions.
+#ifndef BGRID_SRC_INPUT_SCAN_HPP
+#define BGRID_SRC_INPUT_SCAN_HPP
+
+#include <cstdint>
+#include <cstring>
+
+#include "kernel_batch.hpp"
+#include "simd_isa.hpp"
+
+namespace bgrid::detail {
+
+/// Bounds of x(Dim, j) for j in [j0, j1): lo and hi per axis. Returns false if any of the
+/// coordinates is NaN or infinite (the bounds are then meaningless).
+template <int Dim>
+inline bool scan_coordinate_bounds(const double* x, std::int64_t j0, std::int64_t j1, double* lo,
+                                   double* hi) {
+  for (int d = 0; d < Dim; ++d) lo[d] = hi[d] = x[j0 * Dim + d];
+  // Dim vectors of kLanes values cover kLanes particles; lane l of vector k holds axis
+  // (k * kLanes + l) % Dim, the same in every block.
+  VecD vlo[Dim], vhi[Dim];
+  for (int k = 0; k < Dim; ++k) {
+    for (int l = 0; l < kLanes; ++l) vlo[k][l] = vhi[k][l] = lo[(k * kLanes + l) % Dim];
+  }
+  VecM finite = VecM{} == 0;  // all lanes true
+  const double* p = x + j0 * Dim;
+  const double* end = x + j1 * Dim;
+  for (; p + Dim * kLanes <= end; p += Dim * kLanes) {
+    for (int k = 0; k < Dim; ++k) {
+      VecD v;
+      std::memcpy(&v, p + k * kLanes, sizeof v);
+      finite &= (v - v) == 0.0;  // false for NaN and +-Inf
+      vlo[k] = v < vlo[k] ? v : vlo[k];
+      vhi[k] = v > vhi[k] ? v : vhi[k];
+    }
+  }
+  bool ok = true;
+  for (int l = 0; l < kLanes; ++l) ok = ok && finite[l] != 0;
+  for (int k = 0; k < Dim; ++k) {
+    for (int l = 0; l < kLanes; ++l) {
+      const int d = (k * kLanes + l) % Dim;
+      lo[d] = vlo[k][l] < lo[d] ? vlo[k][l] : lo[d];
+      hi[d] = vhi[k][l] > hi[d] ? vhi[k][l] : hi[d];
+    }
+  }
+  for (std::int64_t e = p - x; e < j1 * Dim; ++e) {
+    const double v = x[e];
+    const int d = static_cast<int>(e % Dim);
+    ok = ok && (v - v) == 0.0;
+    lo[d] = v < lo[d] ? v : lo[d];
+    hi[d] = v > hi[d] ? v : hi[d];
+  }
+  return ok;
+}
+
+/// The largest of h[j0, j1), whether all are finite and > 0, and whether all equal h0.
+inline void scan_smoothing_lengths(const double* h, std::int64_t j0, std::int64_t j1, double h0,
+                                   double& hmax, bool& valid, bool& equal) {
+  VecD vmax = VecD{} + h[j0];
+  VecM good = VecM{} == 0, same = VecM{} == 0;
+  std::int64_t j = j0;
+  for (; j + kLanes <= j1; j += kLanes) {
+    VecD v;
+    std::memcpy(&v, h + j, sizeof v);
+    good &= (v > 0.0) & ((v - v) == 0.0);
+    same &= v == h0;
+    vmax = v > vmax ? v : vmax;
+  }
+  hmax = h[j0];
+  valid = equal = true;
+  for (int l = 0; l < kLanes; ++l) {
+    valid = valid && good[l] != 0;
+    equal = equal && same[l] != 0;
+    hmax = vmax[l] > hmax ? vmax[l] : hmax;
+  }
+  for (; j < j1; ++j) {
+    const double v = h[j];
+    valid = valid && v > 0.0 && (v - v) == 0.0;
+    equal = equal && v == h0;
+    hmax = v > hmax ? v : hmax;
+  }
+}
+
+// Entry points per instruction set (see simd_isa.hpp): the four-lane vectors need at least
+// AVX to stay in registers.
+template <int Dim>
+BGRID_FLATTEN bool coordinate_bounds_generic(const double* x, std::int64_t j0, std::int64_t j1,
+                                             double* lo, double* hi) {
+  return scan_coordinate_bounds<Dim>(x, j0, j1, lo, hi);
+}
+BGRID_FLATTEN inline void smoothing_lengths_generic(const double* h, std::int64_t j0,
+                                                    std::int64_t j1, double h0, double& hmax,
+                                                    bool& valid, bool& equal) {
+  scan_smoothing_lengths(h, j0, j1, h0, hmax, valid, equal);
+}
+#if BGRID_X86_SIMD
+template <int Dim>
+BGRID_FLATTEN BGRID_TARGET_AVX2 bool coordinate_bounds_avx2(const double* x, std::int64_t j0,
+                                                            std::int64_t j1, double* lo,
+                                                            double* hi) {
+  return scan_coordinate_bounds<Dim>(x, j0, j1, lo, hi);
+}
+BGRID_FLATTEN BGRID_TARGET_AVX2 inline void smoothing_lengths_avx2(const double* h, std::int64_t j0,
+                                                                   std::int64_t j1, double h0,
+                                                                   double& hmax, bool& valid,
+                                                                   bool& equal) {
+  scan_smoothing_lengths(h, j0, j1, h0, hmax, valid, equal);
+}
+#endif
+
+/// scan_coordinate_bounds with the instruction set `isa`.
+template <int Dim>
+bool coordinate_bounds(Isa isa, const double* x, std::int64_t j0, std::int64_t j1, double* lo,
+                       double* hi) {
+#if BGRID_X86_SIMD
+  if (isa != Isa::kGeneric) return coordinate_bounds_avx2<Dim>(x, j0, j1, lo, hi);
+#endif
+  (void)isa;
+  return coordinate_bounds_generic<Dim>(x, j0, j1, lo, hi);
+}
+
+/// scan_smoothing_lengths with the instruction set `isa`.
+inline void smoothing_lengths(Isa isa, const double* h, std::int64_t j0, std::int64_t j1, double h0,
+                              double& hmax, bool& valid, bool& equal) {
+#if BGRID_X86_SIMD
+  if (isa != Isa::kGeneric) return smoothing_lengths_avx2(h, j0, j1, h0, hmax, valid, equal);
+#endif
+  (void)isa;
+  smoothing_lengths_generic(h, j0, j1, h0, hmax, valid, equal);
+}
+
+}  // namespace bgrid::detail
+
+#endif  // BGRID_SRC_INPUT_SCAN_HPP

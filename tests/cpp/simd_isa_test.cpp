@@ -1,0 +1,68 @@
+// Every instruction-set variant of the hot loop (baseline, AVX2, AVX-512, as the CPU allows)
+// gives the same pairs and the same bits.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "simd_isa.hpp"
+#include "support/brute_force.hpp"
+
+namespace {
+
+using bgrid_test::expect_same_pairs;
+using bgrid_test::PairListData;
+using bgrid_test::PointSet;
+
+// Restores the automatic choice when a test ends, also on failure.
+struct IsaScope {
+  explicit IsaScope(int isa) { bgrid::detail::force_isa(isa); }
+  ~IsaScope() { bgrid::detail::force_isa(-1); }
+};
+
+void expect_all_isas_agree(const PointSet& s, const std::string& what) {
+  const int best = static_cast<int>(bgrid::detail::detected_isa());
+  for (int skf = 1; skf <= 3; ++skf) {
+    const PairListData want = bgrid_test::brute_force(s, skf);
+    for (int isa = 0; isa <= best; ++isa) {
+      IsaScope scope(isa);
+      ASSERT_EQ(static_cast<int>(bgrid::detail::active_isa()), isa);
+      for (int threads : {1, 2}) {
+        bgrid::PairFinder finder;
+        finder.set_threads(threads);
+        expect_same_pairs(want, bgrid_test::run_finder(finder, s, skf, want.niac),
+                          what + ", skf " + std::to_string(skf) + ", isa " + std::to_string(isa) +
+                              ", threads " + std::to_string(threads));
+      }
+    }
+  }
+}
+
+TEST(Simd, EveryInstructionSetMatchesBruteForce) {
+  for (int dim = 1; dim <= 3; ++dim) {
+    PointSet s = bgrid_test::random_box(dim, 1500, 1.0, dim == 1 ? 0.002 : 0.03, 100 + dim);
+    expect_all_isas_agree(s, "dim " + std::to_string(dim) + " uniform h");
+    bgrid_test::vary_h(s, 0.5, 1.5, 200 + dim);
+    expect_all_isas_agree(s, "dim " + std::to_string(dim) + " variable h");
+  }
+}
+
+// A lattice with many pairs exactly at the cutoff, big enough for the parallel paths.
+TEST(Simd, EveryInstructionSetMatchesOnALatticeAtTheCutoff) {
+  const PointSet s = bgrid_test::lattice(2, 160, 2.5e-5, 2.5e-5);
+  expect_all_isas_agree(s, "lattice");
+}
+
+TEST(Simd, ForcingAnUnsupportedSetRestoresTheAutomaticChoice) {
+  const bgrid::detail::Isa best = bgrid::detail::detected_isa();
+  {
+    IsaScope scope(99);
+    EXPECT_EQ(bgrid::detail::active_isa(), best);
+  }
+  {
+    IsaScope scope(0);
+    EXPECT_EQ(bgrid::detail::active_isa(), bgrid::detail::Isa::kGeneric);
+  }
+  EXPECT_EQ(bgrid::detail::active_isa(), best);
+}
+
+}  // namespace
