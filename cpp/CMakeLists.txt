@@ -8,6 +8,7 @@ add_library(bgrid STATIC
   src/grid_layout.cpp
   src/bounding_grid.cpp
   src/pair_finder.cpp
+  src/work_split.cpp
   src/c_api.cpp)
 add_library(bgrid::bgrid ALIAS bgrid)
 target_include_directories(bgrid PUBLIC
@@ -23,4 +24,7 @@ target_link_libraries(bgrid
 target_compile_options(bgrid PRIVATE -fno-math-errno)
 if(BGRID_ENABLE_OPENMP)
   target_link_libraries(bgrid PUBLIC OpenMP::OpenMP_CXX)
+else()
+  # Without OpenMP the parallel regions run on one thread; their pragmas are ignored on purpose.
+  target_compile_options(bgrid PRIVATE -Wno-unknown-pragmas)
 endif()

@@ -19,22 +19,27 @@ namespace {
 using Strides = std::array<std::int64_t, 3>;
 
 // Calls f(cell) for every outer cell that contains the particle with inner cell `base` and the
-// reach `sp` (cells below and above its own, per axis), in increasing order.
+// reach `sp` (cells below and above its own, per axis), in increasing order. The reach is copied
+// into locals first: the bytes may alias whatever f stores, which would reload them every step.
 template <int Dim, class F>
 inline void for_each_outer(std::int64_t base, const std::uint8_t* sp, const Strides& stride,
                            F&& f) {
+  const std::int64_t below0 = sp[0], above0 = sp[1];
   if constexpr (Dim == 1) {
-    for (std::int64_t c = base - sp[0]; c <= base + sp[1]; ++c) f(c);
-  } else if constexpr (Dim == 2) {
-    for (std::int64_t row = base - sp[2] * stride[1]; row <= base + sp[3] * stride[1];
-         row += stride[1])
-      for (std::int64_t c = row - sp[0]; c <= row + sp[1]; ++c) f(c);
+    for (std::int64_t c = base - below0; c <= base + above0; ++c) f(c);
   } else {
-    for (std::int64_t plane = base - sp[4] * stride[2]; plane <= base + sp[5] * stride[2];
-         plane += stride[2])
-      for (std::int64_t row = plane - sp[2] * stride[1]; row <= plane + sp[3] * stride[1];
-           row += stride[1])
-        for (std::int64_t c = row - sp[0]; c <= row + sp[1]; ++c) f(c);
+    const std::int64_t s1 = stride[1];
+    const std::int64_t first1 = base - sp[2] * s1, last1 = base + sp[3] * s1;
+    if constexpr (Dim == 2) {
+      for (std::int64_t row = first1; row <= last1; row += s1)
+        for (std::int64_t c = row - below0; c <= row + above0; ++c) f(c);
+    } else {
+      const std::int64_t s2 = stride[2];
+      const std::int64_t first2 = -sp[4] * s2, last2 = sp[5] * s2;
+      for (std::int64_t plane = first2; plane <= last2; plane += s2)
+        for (std::int64_t row = first1 + plane; row <= last1 + plane; row += s1)
+          for (std::int64_t c = row - below0; c <= row + above0; ++c) f(c);
+    }
   }
 }
 

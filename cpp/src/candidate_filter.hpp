@@ -56,8 +56,8 @@ inline double squared_distance(const double* xi, const double* xj, double* dx) {
 }
 
 /// The portable filter: every candidate is stored and the count advances only on acceptance,
-/// so the loop has no unpredictable branch.
-template <int Dim, bool kUniform>
+/// so the loop has no unpredictable branch. Without kStore only b.m counts (a counting pass).
+template <int Dim, bool kUniform, bool kStore = true>
 inline void filter_generic(const FilterInput& in, std::int32_t i, const double* xi, double hi,
                            std::int64_t p, std::int64_t stop, Batch& b) {
   int m = b.m;
@@ -72,8 +72,10 @@ inline void filter_generic(const FilterInput& in, std::int32_t i, const double* 
     } else {
       ok = std::sqrt(r2) < in.scale * ((hi + in.h[j]) * 0.5);
     }
-    b.i[m] = i;
-    b.j[m] = j;
+    if constexpr (kStore) {
+      b.i[m] = i;
+      b.j[m] = j;
+    }
     m += ok ? 1 : 0;
   }
   b.m = m;
@@ -82,7 +84,7 @@ inline void filter_generic(const FilterInput& in, std::int32_t i, const double* 
 #if BGRID_X86_SIMD
 
 /// Four candidates at a time: gathers, the test, and a compress through a shuffle table.
-template <int Dim, bool kUniform>
+template <int Dim, bool kUniform, bool kStore = true>
 BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i, const double* xi,
                                           double hi, std::int64_t p, std::int64_t stop, Batch& b) {
   // Byte shuffles that move the selected 32-bit lanes of a 4-lane mask to the front.
@@ -143,17 +145,19 @@ BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i,
       ok = _mm256_cmp_pd(_mm256_sqrt_pd(r2), radius, _CMP_LT_OQ);
     }
     const int mask = _mm256_movemask_pd(_mm256_and_pd(ok, live));
-    const __m128i packed =
-        _mm_shuffle_epi8(j, _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress[mask])));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(b.j + m), packed);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(b.i + m), vi);
+    if constexpr (kStore) {
+      const __m128i packed =
+          _mm_shuffle_epi8(j, _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress[mask])));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(b.j + m), packed);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(b.i + m), vi);
+    }
     m += __builtin_popcount(static_cast<unsigned>(mask));
   }
   b.m = m;
 }
 
 /// Eight candidates at a time: gathers, the test into a mask, and a compress.
-template <int Dim, bool kUniform>
+template <int Dim, bool kUniform, bool kStore = true>
 BGRID_TARGET_AVX512 inline void filter_avx512(const FilterInput& in, std::int32_t i,
                                               const double* xi, double hi, std::int64_t p,
                                               std::int64_t stop, Batch& b) {
@@ -197,8 +201,10 @@ BGRID_TARGET_AVX512 inline void filter_avx512(const FilterInput& in, std::int32_
       const __m512d radius = _mm512_mul_pd(scale, _mm512_mul_pd(_mm512_add_pd(vhi, hj), half));
       ok = _mm512_mask_cmp_pd_mask(live, _mm512_maskz_sqrt_pd(all, r2), radius, _CMP_LT_OQ);
     }
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.j + m), _mm256_maskz_compress_epi32(ok, j));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.i + m), vi);
+    if constexpr (kStore) {
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.j + m), _mm256_maskz_compress_epi32(ok, j));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.i + m), vi);
+    }
     m += __builtin_popcount(static_cast<unsigned>(ok));
   }
   b.m = m;
@@ -206,20 +212,20 @@ BGRID_TARGET_AVX512 inline void filter_avx512(const FilterInput& in, std::int32_
 
 #endif  // BGRID_X86_SIMD
 
-/// The filter of instruction set I.
-template <Isa I, int Dim, bool kUniform>
+/// The filter of instruction set I (kStore false: count only).
+template <Isa I, int Dim, bool kUniform, bool kStore = true>
 inline void filter_candidates(const FilterInput& in, std::int32_t i, const double* xi, double hi,
                               std::int64_t p, std::int64_t stop, Batch& b) {
 #if BGRID_X86_SIMD
   if constexpr (I == Isa::kAvx512) {
-    filter_avx512<Dim, kUniform>(in, i, xi, hi, p, stop, b);
+    filter_avx512<Dim, kUniform, kStore>(in, i, xi, hi, p, stop, b);
   } else if constexpr (I == Isa::kAvx2) {
-    filter_avx2<Dim, kUniform>(in, i, xi, hi, p, stop, b);
+    filter_avx2<Dim, kUniform, kStore>(in, i, xi, hi, p, stop, b);
   } else {
-    filter_generic<Dim, kUniform>(in, i, xi, hi, p, stop, b);
+    filter_generic<Dim, kUniform, kStore>(in, i, xi, hi, p, stop, b);
   }
 #else
-  filter_generic<Dim, kUniform>(in, i, xi, hi, p, stop, b);
+  filter_generic<Dim, kUniform, kStore>(in, i, xi, hi, p, stop, b);
 #endif
 }
 

@@ -35,8 +35,11 @@ typedef std::int32_t VecI __attribute__((vector_size(kLanes * sizeof(std::int32_
  */
 template <int Dim>
 inline std::int64_t assign_cells(const double* x, std::int64_t b, std::int64_t e,
-                                 const AxisCells& c, std::int32_t* inner, std::uint8_t* span,
+                                 const AxisCells& geometry, std::int32_t* inner, std::uint8_t* span,
                                  std::int32_t* coord, std::int64_t* diff, int& wide) {
+  // A local copy: the span bytes written below may alias the caller's struct, which would make
+  // the compiler reload every member after every byte store.
+  const AxisCells c = geometry;
   std::int64_t regs = 0;
   int wide_all = 0;
   std::int64_t j = b;

@@ -3,11 +3,13 @@
 #include "bgrid/pair_finder.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <climits>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <new>
 
 #include "bounding_grid.hpp"
@@ -18,6 +20,7 @@
 #include "pair_search.hpp"
 #include "parallel.hpp"
 #include "simd_isa.hpp"
+#include "work_split.hpp"
 
 namespace bgrid {
 namespace {
@@ -37,10 +40,16 @@ constexpr std::int64_t kParallelGridMin = 50000;
 // streaming stores (see stream_store.hpp).
 constexpr std::int64_t kStreamingStoresMin = 1 << 17;
 
-// A parallel search works on blocks of consecutive particles, handed out dynamically; each
-// block's pairs go to an offset fixed by a prefix sum, so the schedule does not matter.
+// The parallel search splits the particles into blocks, weighs them by their candidates (from
+// every kWeightSample-th particle, plus kParticleWork per particle) and gives each thread a
+// contiguous range of blocks (work_split.hpp). kCountCost[dim-1] is the time of counting a range
+// relative to filling it, measured on lattices (the counting filter stores nothing and evaluates
+// no kernel; the fill's share of kernel work per candidate grows with the dimension).
 constexpr std::int64_t kMinBlock = 1024;
 constexpr int kBlocksPerThread = 64;
+constexpr std::int64_t kWeightSample = 8;
+constexpr std::int64_t kParticleWork = 8;
+constexpr double kCountCost[3] = {0.15, 0.3, 0.4};
 
 const char* describe_nonfinite(double v) {
   if (std::isnan(v)) return "NaN";
@@ -62,6 +71,8 @@ struct PairFinder::Impl {
   Buffer<std::int64_t> block_pairs;
   Buffer<double> scan_results;
   Buffer<bool> scan_flags;
+  std::unique_ptr<std::atomic<std::int64_t>[]> published;  // per thread: a count, -1 until known
+  int published_size = 0;
 
   Status fail(Status s, const char* format, ...) {
     va_list args;
@@ -183,51 +194,77 @@ struct PairFinder::Impl {
       return sink.k;
     }
 
-    // Counts per block (and countiac, with private columns per thread), a prefix sum over the
-    // blocks, then every block fills its own slice of the output.
+    // Pipelined over contiguous ranges of particles (see work_split.hpp): thread 0 fills the
+    // first range right away; thread t counts range t-1, waits for the counts of the ranges
+    // before it, and fills range t at the offset they give. Each thread adds its pairs to its
+    // own part of countiac (thread 0 to countiac itself), summed at the end.
     const std::int64_t blocks = std::max<std::int64_t>(
-        1, std::min<std::int64_t>(n / kMinBlock, threads * kBlocksPerThread));
-    std::int64_t* offset = block_pairs.ensure(blocks + 1);
-    int* priv = private_counts.ensure(static_cast<std::int64_t>(threads - 1) * n);
-    std::int64_t total = 0;
+        threads, std::min<std::int64_t>(n / kMinBlock, threads * kBlocksPerThread));
+    std::int64_t* prefix =
+        block_pairs.ensure(static_cast<std::size_t>(blocks) + 1 + 3 * (threads + 1));
+    std::int64_t* bounds = prefix + blocks + 1;   // per thread: first block
+    std::int64_t* begins = bounds + threads + 1;  // per thread: first particle
+    std::int64_t* filled = begins + threads + 1;  // per thread: end of its pairs
+    int* priv = private_counts.ensure(static_cast<std::size_t>(threads - 1) * n);
+    if (published_size < threads) {
+      published.reset(new std::atomic<std::int64_t>[threads]);
+      published_size = threads;
+    }
+    std::atomic<std::int64_t>* counted = published.get();
+    int team_used = 1;
 #pragma omp parallel num_threads(threads)
     {
       const int t = detail::thread_index(), team = detail::team_size();
-      int* counts = t == 0 ? countiac : priv + (t - 1) * n;
-      if (t > 0) std::fill(counts, counts + n, 0);
-#pragma omp barrier
-#pragma omp for schedule(dynamic, 1)
+      // Work per block, from a sample of its particles: candidates plus a per-particle cost.
+#pragma omp for schedule(static)
       for (std::int64_t b = 0; b < blocks; ++b) {
-        std::int64_t i0, i1;
+        std::int64_t i0, i1, work = 0;
         detail::split_range(n, static_cast<int>(blocks), static_cast<int>(b), i0, i1);
-        detail::CountSink sink{counts};
-        detail::scan_particles<Dim, kUniform>(isa, in, i0, i1, sink);
-        offset[b + 1] = sink.total;
+        for (std::int64_t i = i0; i < i1; i += kWeightSample)
+          work += in.end[in.inner[i]] - in.pos[i] - 1 + kParticleWork;
+        prefix[b + 1] = work;
       }
 #pragma omp single
       {
-        offset[0] = 0;
-        for (std::int64_t b = 0; b < blocks; ++b) offset[b + 1] += offset[b];
-        total = offset[blocks];
+        team_used = team;
+        prefix[0] = 0;
+        for (std::int64_t b = 0; b < blocks; ++b) prefix[b + 1] += prefix[b];
+        detail::split_pipelined(prefix, blocks, team, kCountCost[Dim - 1], bounds);
+        for (int u = 0; u <= team; ++u) {
+          std::int64_t i1;
+          detail::split_range(n, static_cast<int>(blocks), static_cast<int>(bounds[u]), begins[u],
+                              i1);
+        }
+        for (int u = 0; u < team; ++u) counted[u].store(-1, std::memory_order_relaxed);
       }
-      if (total <= out.capacity) {
-#pragma omp for schedule(dynamic, 1) nowait
-        for (std::int64_t b = 0; b < blocks; ++b) {
-          std::int64_t i0, i1;
-          detail::split_range(n, static_cast<int>(blocks), static_cast<int>(b), i0, i1);
-          Writer sink(in, out, nullptr, offset[b], stream);
-          detail::scan_particles<Dim, kUniform>(isa, in, i0, i1, sink);
-          sink.finish();
+      const std::int64_t begin = begins[t], stop = begins[t + 1];
+      std::int64_t offset = 0;
+      if (t > 0) {
+        counted[t - 1].store(detail::count_pairs<Dim, kUniform>(isa, in, begins[t - 1], begin),
+                             std::memory_order_release);
+        for (int u = 0; u < t; ++u) {
+          std::int64_t c;
+          while ((c = counted[u].load(std::memory_order_acquire)) < 0) {
+          }
+          offset += c;
         }
       }
+      int* counts = t == 0 ? countiac : priv + static_cast<std::size_t>(t - 1) * n;
+      if (t > 0) std::fill(counts + begin, counts + n, 0);
+      Writer sink(in, out, counts, offset, stream);
+      detail::scan_particles<Dim, kUniform>(isa, in, begin, stop, sink);
+      sink.finish();
+      filled[t] = sink.k;
+#pragma omp barrier
 #pragma omp for schedule(static)
       for (std::int64_t i = 0; i < n; ++i) {
         int sum = countiac[i];
-        for (int u = 1; u < team; ++u) sum += priv[(u - 1) * n + i];
+        for (int u = 1; u < team && begins[u] <= i; ++u)
+          sum += priv[static_cast<std::size_t>(u - 1) * n + i];
         countiac[i] = sum;
       }
     }
-    return total;
+    return filled[team_used - 1];
   }
 
   template <int Dim, KernelType Kind>

@@ -62,12 +62,34 @@ inline void scan_body(const SearchInput& in, std::int64_t i0, std::int64_t i1, S
   if (b.m > 0) sink(b);
 }
 
+/// The number of pairs of particles [i0, i1), nothing written.
+template <Isa I, int Dim, bool kUniform>
+inline std::int64_t count_body(const SearchInput& in, std::int64_t i0, std::int64_t i1) {
+  Batch b;
+  std::int64_t total = 0;
+  const double* x = in.filter.x;
+  for (std::int64_t i = i0; i < i1; ++i) {
+    double xi[Dim];
+    for (int d = 0; d < Dim; ++d) xi[d] = x[i * Dim + d];
+    const double hi = kUniform ? 0.0 : in.filter.h[i];
+    b.m = 0;
+    filter_candidates<I, Dim, kUniform, false>(in.filter, static_cast<std::int32_t>(i), xi, hi,
+                                               in.pos[i] + 1, in.end[in.inner[i]], b);
+    total += b.m;
+  }
+  return total;
+}
+
 // One entry point per instruction set; `flatten` inlines the filter, the sink and the kernel
 // batch into it, so that all of them are compiled for that instruction set.
 template <int Dim, bool kUniform, class Sink>
 BGRID_FLATTEN void scan_generic(const SearchInput& in, std::int64_t i0, std::int64_t i1,
                                 Sink& sink) {
   scan_body<Isa::kGeneric, Dim, kUniform>(in, i0, i1, sink);
+}
+template <int Dim, bool kUniform>
+BGRID_FLATTEN std::int64_t count_generic(const SearchInput& in, std::int64_t i0, std::int64_t i1) {
+  return count_body<Isa::kGeneric, Dim, kUniform>(in, i0, i1);
 }
 
 #if BGRID_X86_SIMD
@@ -82,6 +104,16 @@ BGRID_FLATTEN BGRID_TARGET_AVX512 void scan_avx512(const SearchInput& in, std::i
                                                    std::int64_t i1, Sink& sink) {
   scan_body<Isa::kAvx512, Dim, kUniform>(in, i0, i1, sink);
 }
+template <int Dim, bool kUniform>
+BGRID_FLATTEN BGRID_TARGET_AVX2 std::int64_t count_avx2(const SearchInput& in, std::int64_t i0,
+                                                        std::int64_t i1) {
+  return count_body<Isa::kAvx2, Dim, kUniform>(in, i0, i1);
+}
+template <int Dim, bool kUniform>
+BGRID_FLATTEN BGRID_TARGET_AVX512 std::int64_t count_avx512(const SearchInput& in, std::int64_t i0,
+                                                            std::int64_t i1) {
+  return count_body<Isa::kAvx512, Dim, kUniform>(in, i0, i1);
+}
 #endif
 
 /// The search of particles [i0, i1) with the instruction set `isa`.
@@ -95,22 +127,22 @@ void scan_particles(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_
   scan_generic<Dim, kUniform>(in, i0, i1, sink);
 }
 
-// A sink takes the batches (operator()) and, after each particle i, the number of its pairs
-// (row()). Counting a row at once, rather than once per pair, avoids a chain of increments of
-// one counter.
-
-/// Counts pairs, adding each to counts[i] and counts[j] (a countiac or a thread's part of it).
-struct CountSink {
-  int* counts;
-  std::int64_t total = 0;
-  inline void operator()(const Batch& b) {
-    for (int e = 0; e < b.m; ++e) ++counts[b.j[e]];
-    total += b.m;
-  }
-  inline void row(std::int64_t i, std::int64_t pairs) { counts[i] += static_cast<int>(pairs); }
-};
+/// The number of pairs of particles [i0, i1), with the instruction set `isa`.
+template <int Dim, bool kUniform>
+std::int64_t count_pairs(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1) {
+#if BGRID_X86_SIMD
+  if (isa == Isa::kAvx512) return count_avx512<Dim, kUniform>(in, i0, i1);
+  if (isa == Isa::kAvx2) return count_avx2<Dim, kUniform>(in, i0, i1);
+#endif
+  (void)isa;
+  return count_generic<Dim, kUniform>(in, i0, i1);
+}
 
 /**
+ * A sink takes the batches (operator()) and, after each particle i, the number of its pairs
+ * (row()); counting a row at once, rather than once per pair, avoids a chain of increments of
+ * one counter.
+ *
  * Writes pairs from position k of the output, never past its capacity (the rest is only
  * counted), with kernel values when kKernel, and adds them to countiac when it is not null.
  */

@@ -119,20 +119,25 @@ TEST(PairFinder, PairsOnlyModeFillsPairsAndLeavesKernelArraysAlone) {
   EXPECT_EQ(pj, want.pair_j);
 }
 
-// Large enough for the parallel grid and search paths; every thread count gives the same bits.
+// Large enough for the parallel grid and search paths; every thread count gives the same bits,
+// also counts that do not match the cores (the pipelined split then has more ranges).
 TEST(PairFinder, SameResultForOneAndTwoThreads) {
   for (int dim = 1; dim <= 3; ++dim) {
     const int per_axis = dim == 1 ? 120000 : (dim == 2 ? 260 : 42);
     PointSet s = bgrid_test::lattice(dim, per_axis, 1.0, dim == 3 ? 1.0 : 1.3);
     for (int variable = 0; variable < 2; ++variable) {
       if (variable == 1) bgrid_test::vary_h(s, 0.8, 1.2, 41);
-      bgrid::PairFinder one, two;
+      bgrid::PairFinder one;
       one.set_threads(1);
-      two.set_threads(2);
       const PairListData a = run_finder(one, s, 1, 16 * s.n);
-      const PairListData b = run_finder(two, s, 1, 16 * s.n);
       ASSERT_GT(a.niac, s.n);
-      expect_same_pairs(a, b, "dim " + std::to_string(dim) + ", 1 vs 2 threads");
+      for (int threads : {2, 3, 5}) {
+        bgrid::PairFinder many;
+        many.set_threads(threads);
+        expect_same_pairs(
+            a, run_finder(many, s, 1, 16 * s.n),
+            "dim " + std::to_string(dim) + ", 1 vs " + std::to_string(threads) + " threads");
+      }
     }
   }
 }

@@ -42,23 +42,33 @@
  * ## Divisions
  *
  * The number of inner cells per axis is the paper's parameter. By default it is chosen
- * automatically from n, the extent of the particles and the support radius. A caller may set it
- * per axis; any value from 1 upwards is legal and gives the same pairs. To keep memory O(n), the
- * divisions actually used are capped: an inner cell is never narrower than the support radius
- * divided by 16 (1-D), 4 (2-D) or 2 (3-D); an axis never has more than 8n + 4096 cells; and
- * when the cells still outnumber 4n + 65536, all axes are coarsened together. Empty rows of cells
- * (for example between a cluster and far outliers) are not stored. divisions_used() reports
- * what the last call used.
+ * automatically: cells about one support radius wide (R = scale_k * the largest h), which in
+ * the paper's shock-tube and cavity cases lands within a few per cent of the best value of a
+ * full division sweep. A caller may set it per axis; any value from 1 upwards is legal and gives
+ * the same pairs. To keep memory O(n), the divisions actually used are capped: an inner cell is
+ * never narrower than R/16 (1-D), R/4 (2-D) or R/2 (3-D), so that a particle is registered in at
+ * most 33, 81 or 125 outer cells; an axis never has more than 8n + 4096 cells; rows of cells
+ * that no particle reaches (for example between a cluster and far outliers) are not stored; and
+ * if the cells still outnumber 4n + 65536, all axes are coarsened together. divisions_used()
+ * reports what the last call used.
  *
- * ## Threads
+ * ## Threads and instruction sets
  *
- * The finder runs with OpenMP when the library was built with it. The output is identical for
- * every thread count.
+ * The finder runs with OpenMP when the library was built with it: the bounding box, the grid
+ * and the search are parallel, and the output is identical for every thread count. The hot loop
+ * is compiled for the baseline instruction set and, on x86-64, also for AVX2 and AVX-512; the
+ * best one the CPU supports is chosen at run time. All of them perform the same IEEE operations
+ * in the same order (no FMA), so the output does not depend on the CPU either.
  *
  * ## Memory
  *
  * The finder owns its work buffers and keeps them between calls: once they have grown for an
- * input, later calls on inputs of the same size allocate nothing. memory_bytes() reports them.
+ * input, later calls on inputs of the same size allocate nothing (buffers grow with 25 %
+ * headroom). Per particle they hold 12 + 2 * dim bytes plus 4 bytes per registration (about 3,
+ * 9 and 27 registrations per particle in 1-, 2- and 3-D with the automatic divisions): about 40,
+ * 70 and 150 bytes per particle, plus 4 bytes per particle and extra thread. memory_bytes()
+ * reports them. Large pair lists (from 2^17 particles on) are written with streaming stores, which
+ * bypass the cache.
  */
 #ifndef BGRID_PAIR_FINDER_HPP
 #define BGRID_PAIR_FINDER_HPP
@@ -98,7 +108,8 @@ struct PairList {
  * @brief The bounding-grid pair finder. Owns reusable buffers and options; not thread-safe
  *        (use one finder per calling thread), but a finder may be used from any thread.
  *
- * No member throws: failures are returned as a Status with a message (last_error()).
+ * No member throws except the constructor (std::bad_alloc): failures are returned as a Status
+ * with a message (last_error()). A moved-from finder may only be destroyed or assigned to.
  */
 class PairFinder {
  public:
