@@ -8,7 +8,6 @@
 #include "bounding_grid.hpp"
 
 #include <algorithm>
-#include <cstring>
 
 #include "cell_assignment.hpp"
 #include "parallel.hpp"
@@ -247,30 +246,13 @@ bool build_grid(const double* x, std::int64_t n, const GridLayout& layout, std::
       std::int64_t* cursor = counts + part * cells;
       std::int64_t b, e;
       split_range(n, parts, part, b, e);
-      // Consecutive particles with the same inner cell and reach register in the same cells:
-      // such a run is registered at once, one cursor update per cell instead of one per
-      // particle.
-      for (std::int64_t j = b; j < e;) {
+      for (std::int64_t j = b; j < e; ++j) {
         const std::int64_t own = inner[j];
-        const std::uint8_t* sp = span + j * 2 * Dim;
-        std::int64_t run = 1;
-        while (j + run < e && inner[j + run] == own &&
-               std::memcmp(sp, span + (j + run) * 2 * Dim, 2 * Dim) == 0)
-          ++run;
         // The own cell's cursor is read before the loop: cells before it are other cells.
-        const std::int64_t first = cursor[own];
-        for (std::int64_t r = 0; r < run; ++r) pos[j + r] = first + r;
+        pos[j] = cursor[own];
         const std::int32_t id = static_cast<std::int32_t>(j);
-        if (run == 1) {
-          for_each_outer<Dim>(own, sp, stride, [&](std::int64_t c) { outer[cursor[c]++] = id; });
-        } else {
-          for_each_outer<Dim>(own, sp, stride, [&](std::int64_t c) {
-            std::int32_t* to = outer + cursor[c];
-            for (std::int64_t r = 0; r < run; ++r) to[r] = id + static_cast<std::int32_t>(r);
-            cursor[c] += run;
-          });
-        }
-        j += run;
+        for_each_outer<Dim>(own, span + j * 2 * Dim, stride,
+                            [&](std::int64_t c) { outer[cursor[c]++] = id; });
       }
     }
   }

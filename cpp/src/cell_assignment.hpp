@@ -5,7 +5,6 @@
 
 #include <array>
 #include <cstdint>
-#include <cstring>
 
 #include "bounding_grid.hpp"
 #include "kernel_batch.hpp"
@@ -24,7 +23,7 @@ struct AxisCells {
 
 template <int Dim>
 inline void add_corners(std::int64_t* diff, std::int64_t base, const std::uint8_t* sp,
-                        const std::array<std::int64_t, 3>& stride, std::int64_t weight = 1);
+                        const std::array<std::int64_t, 3>& stride);
 
 typedef std::int32_t VecI __attribute__((vector_size(kLanes * sizeof(std::int32_t))));
 
@@ -45,14 +44,6 @@ inline std::int64_t assign_cells(const double* x, std::int64_t b, std::int64_t e
   int wide_all = 0;
   std::int64_t j = b;
   VecI wide_v{};
-  // Consecutive particles with the same cell and reach add the same corners: they are added
-  // once, with the run length as weight.
-  std::int64_t run_base = -1, run_length = 0;
-  std::uint8_t run_span[2 * Dim] = {};
-  auto flush_run = [&]() {
-    if (run_length > 0) add_corners<Dim>(diff, run_base, run_span, c.stride, run_length);
-    run_length = 0;
-  };
   for (; j + kLanes <= e; j += kLanes) {
     VecI lin{}, reached = VecI{} + 1, below[Dim], above[Dim], k[Dim];
     for (int a = 0; a < Dim; ++a) {
@@ -89,18 +80,10 @@ inline std::int64_t assign_cells(const double* x, std::int64_t b, std::int64_t e
         for (int a = 0; a < Dim; ++a) coord[jl * Dim + a] = k[a][l];
       } else {
         inner[jl] = lin[l];
-        if (run_length > 0 && lin[l] == run_base && std::memcmp(sp, run_span, 2 * Dim) == 0) {
-          ++run_length;
-        } else {
-          flush_run();
-          run_base = lin[l];
-          std::memcpy(run_span, sp, 2 * Dim);
-          run_length = 1;
-        }
+        add_corners<Dim>(diff, lin[l], sp, c.stride);
       }
     }
   }
-  if (!c.compressed) flush_run();
   for (int l = 0; l < kLanes; ++l) wide_all |= wide_v[l];
   for (; j < e; ++j) {
     std::int64_t lin = 0, reached = 1;
@@ -134,29 +117,28 @@ inline std::int64_t assign_cells(const double* x, std::int64_t b, std::int64_t e
 /// 2^Dim corners, so that prefix sums along every axis count the registrations per cell.
 template <int Dim>
 inline void add_corners(std::int64_t* diff, std::int64_t base, const std::uint8_t* sp,
-                        const std::array<std::int64_t, 3>& stride, std::int64_t weight) {
-  const std::int64_t w = weight;
+                        const std::array<std::int64_t, 3>& stride) {
   const std::int64_t l0 = -static_cast<std::int64_t>(sp[0]), u0 = sp[1] + 1;
   if constexpr (Dim == 1) {
-    diff[base + l0] += w;
-    diff[base + u0] -= w;
+    ++diff[base + l0];
+    --diff[base + u0];
   } else {
     const std::int64_t l1 = -sp[2] * stride[1], u1 = (sp[3] + 1) * stride[1];
     if constexpr (Dim == 2) {
-      diff[base + l0 + l1] += w;
-      diff[base + u0 + l1] -= w;
-      diff[base + l0 + u1] -= w;
-      diff[base + u0 + u1] += w;
+      ++diff[base + l0 + l1];
+      --diff[base + u0 + l1];
+      --diff[base + l0 + u1];
+      ++diff[base + u0 + u1];
     } else {
       const std::int64_t l2 = -sp[4] * stride[2], u2 = (sp[5] + 1) * stride[2];
-      diff[base + l0 + l1 + l2] += w;
-      diff[base + u0 + l1 + l2] -= w;
-      diff[base + l0 + u1 + l2] -= w;
-      diff[base + u0 + u1 + l2] += w;
-      diff[base + l0 + l1 + u2] -= w;
-      diff[base + u0 + l1 + u2] += w;
-      diff[base + l0 + u1 + u2] += w;
-      diff[base + u0 + u1 + u2] -= w;
+      ++diff[base + l0 + l1 + l2];
+      --diff[base + u0 + l1 + l2];
+      --diff[base + l0 + u1 + l2];
+      ++diff[base + u0 + u1 + l2];
+      --diff[base + l0 + l1 + u2];
+      ++diff[base + u0 + l1 + u2];
+      ++diff[base + l0 + u1 + u2];
+      --diff[base + u0 + u1 + u2];
     }
   }
 }
