@@ -210,10 +210,22 @@ void section_sweep(const Options& o) {
     std::printf("%-20s %9d %9s %9s %10d %10.4f\n", s.name.c_str(), s.n, "auto",
                 divisions_text(t.divisions, s.dim).c_str(), t.niac, t.median_ms);
     sum.auto_used = divisions_text(t.divisions, s.dim);
-    sum.auto_ms = t.median_ms;
+    // On a busy machine the sweep and the automatic run see different loads: time the automatic
+    // choice and the best swept value again, alternately, and keep the best time of each.
+    const std::array<int, 3> best{sum.best_requested, sum.best_requested, sum.best_requested};
+    double auto_ms = t.median_ms, best_ms = sum.best_ms;
+    for (int round = 0; round < 3; ++round) {
+      finder.set_divisions(s.dim, automatic.data());
+      auto_ms = std::min(auto_ms, time_finder(finder, s, 1, a, o.reps).median_ms);
+      finder.set_divisions(s.dim, best.data());
+      best_ms = std::min(best_ms, time_finder(finder, s, 1, a, o.reps).median_ms);
+    }
+    sum.auto_ms = auto_ms;
+    sum.best_ms = best_ms;
     summary.push_back(sum);
   }
-  std::printf("\n# automatic divisions against the best of the sweep\n");
+  std::printf(
+      "\n# automatic divisions against the best of the sweep (both re-timed alternately)\n");
   std::printf("%-20s %9s %10s %9s %10s %9s\n", "case", "auto", "auto_ms", "best", "best_ms",
               "auto/best");
   for (const Summary& s : summary)
