@@ -1,7 +1,8 @@
-# The C++ core of bgrid and its C API.
+# The C++ core of bgrid and its C API, as a static library (bgrid) and a shared one
+# (bgrid_shared, libbgrid.so), both built from the same objects.
 configure_file(include/bgrid/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/bgrid/version.h @ONLY)
 
-add_library(bgrid STATIC
+add_library(bgrid_objects OBJECT
   src/version.cpp
   src/simd_isa.cpp
   src/kernel.cpp
@@ -10,21 +11,31 @@ add_library(bgrid STATIC
   src/pair_finder.cpp
   src/work_split.cpp
   src/c_api.cpp)
-add_library(bgrid::bgrid ALIAS bgrid)
-target_include_directories(bgrid PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_features(bgrid PUBLIC cxx_std_17)
-target_link_libraries(bgrid
-  PUBLIC Eigen3::Eigen
-  PRIVATE bgrid_warnings bgrid_exact_fp bgrid_native)
+target_link_libraries(bgrid_objects PRIVATE bgrid_warnings bgrid_exact_fp bgrid_native)
 # sqrt without errno lets the kernel batches vectorise; it does not change any result (sqrt is
 # correctly rounded either way, and no argument is negative).
-target_compile_options(bgrid PRIVATE -fno-math-errno)
-if(BGRID_ENABLE_OPENMP)
-  target_link_libraries(bgrid PUBLIC OpenMP::OpenMP_CXX)
-else()
+target_compile_options(bgrid_objects PRIVATE -fno-math-errno)
+if(NOT BGRID_ENABLE_OPENMP)
   # Without OpenMP the parallel regions run on one thread; their pragmas are ignored on purpose.
-  target_compile_options(bgrid PRIVATE -Wno-unknown-pragmas)
+  target_compile_options(bgrid_objects PRIVATE -Wno-unknown-pragmas)
 endif()
+
+add_library(bgrid STATIC $<TARGET_OBJECTS:bgrid_objects>)
+add_library(bgrid_shared SHARED $<TARGET_OBJECTS:bgrid_objects>)
+set_target_properties(bgrid_shared PROPERTIES
+  OUTPUT_NAME bgrid
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR})
+add_library(bgrid::bgrid ALIAS bgrid)
+
+foreach(target bgrid_objects bgrid bgrid_shared)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  target_link_libraries(${target} PUBLIC Eigen3::Eigen)
+  if(BGRID_ENABLE_OPENMP)
+    target_link_libraries(${target} PUBLIC OpenMP::OpenMP_CXX)
+  endif()
+endforeach()

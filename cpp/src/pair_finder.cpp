@@ -2,6 +2,7 @@
 // (dimension, kernel, h form, output) instantiation, serial or parallel.
 #include "bgrid/pair_finder.hpp"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <atomic>
 #include <climits>
@@ -50,6 +51,11 @@ constexpr int kBlocksPerThread = 64;
 constexpr std::int64_t kWeightSample = 8;
 constexpr std::int64_t kParticleWork = 8;
 constexpr double kCountCost[3] = {0.15, 0.3, 0.4};
+
+// The caller's coordinates x(dim, n), column-major as Fortran stores them: column j is particle
+// j + 1.
+template <int Dim>
+using CoordinateView = Eigen::Map<const Eigen::Matrix<double, Dim, Eigen::Dynamic>>;
 
 const char* describe_nonfinite(double v) {
   if (std::isnan(v)) return "NaN";
@@ -108,8 +114,11 @@ struct PairFinder::Impl {
   }
 
   // The bounding box, after checking that every coordinate is finite; in parallel for large n.
+  // X is the caller's x(dim, n) as it is laid out in Fortran.
   template <int Dim>
-  Status scan_coordinates(const double* x, std::int64_t n, int threads, Bounds& b) {
+  Status scan_coordinates(const CoordinateView<Dim>& X, int threads, Bounds& b) {
+    using Point = Eigen::Array<double, Dim, 1>;
+    const std::int64_t n = X.cols();
     const int parts = n >= kParallelGridMin ? threads : 1;
     double* part_bounds = scan_results.ensure(static_cast<std::size_t>(parts) * 2 * Dim);
     bool* part_ok = scan_flags.ensure(static_cast<std::size_t>(parts));
@@ -117,30 +126,34 @@ struct PairFinder::Impl {
     for (int part = detail::thread_index(); part < parts; part += detail::team_size()) {
       std::int64_t j0, j1;
       detail::split_range(n, parts, part, j0, j1);
-      double* lo = part_bounds + part * 2 * Dim;
-      part_ok[part] =
-          j1 <= j0 || detail::coordinate_bounds<Dim>(detail::active_isa(), x, j0, j1, lo, lo + Dim);
-      if (j1 <= j0)
-        for (int d = 0; d < Dim; ++d) lo[d] = lo[Dim + d] = x[d];
+      Eigen::Map<Point> lo(part_bounds + part * 2 * Dim), hi(part_bounds + part * 2 * Dim + Dim);
+      if (j1 <= j0) {
+        lo = hi = X.col(0).array();
+        part_ok[part] = true;
+      } else {
+        part_ok[part] = detail::coordinate_bounds<Dim>(detail::active_isa(), X.data(), j0, j1,
+                                                       lo.data(), hi.data());
+      }
     }
     bool finite = true;
-    for (int d = 0; d < Dim; ++d) b.lo[d] = b.hi[d] = x[d];
+    Point lo = X.col(0).array(), hi = lo;
     for (int part = 0; part < parts; ++part) {
       finite = finite && part_ok[part];
-      for (int d = 0; d < Dim; ++d) {
-        b.lo[d] = std::min(b.lo[d], part_bounds[part * 2 * Dim + d]);
-        b.hi[d] = std::max(b.hi[d], part_bounds[part * 2 * Dim + Dim + d]);
-      }
+      lo = lo.min(Eigen::Map<const Point>(part_bounds + part * 2 * Dim));
+      hi = hi.max(Eigen::Map<const Point>(part_bounds + part * 2 * Dim + Dim));
     }
     if (!finite) {
       for (std::int64_t j = 0; j < n; ++j)
         for (int d = 0; d < Dim; ++d)
-          if (!std::isfinite(x[j * Dim + d]))
+          if (!std::isfinite(X(d, j)))
             return fail(Status::kNonFiniteCoordinate, "particle %lld: x(%d) is %s",
-                        static_cast<long long>(j + 1), d + 1, describe_nonfinite(x[j * Dim + d]));
+                        static_cast<long long>(j + 1), d + 1, describe_nonfinite(X(d, j)));
     }
-    for (int d = 0; d < Dim; ++d)
-      b.max_abs = std::max({b.max_abs, std::fabs(b.lo[d]), std::fabs(b.hi[d])});
+    for (int d = 0; d < Dim; ++d) {
+      b.lo[d] = lo[d];
+      b.hi[d] = hi[d];
+    }
+    b.max_abs = std::max(lo.abs().maxCoeff(), hi.abs().maxCoeff());
     return Status::kOk;
   }
 
@@ -282,8 +295,9 @@ struct PairFinder::Impl {
   Status find_dim(const Particles& p, int skf, PairList& out) {
     const std::int64_t n = p.n;
     const int threads = thread_setting > 0 ? thread_setting : detail::default_threads();
+    const CoordinateView<Dim> X(p.x, Dim, n);
     Bounds bounds;
-    if (Status s = scan_coordinates<Dim>(p.x, n, threads, bounds); s != Status::kOk) return s;
+    if (Status s = scan_coordinates<Dim>(X, threads, bounds); s != Status::kOk) return s;
     double hmax = 0.0;
     bool uniform = false;
     if (Status s = scan_smoothing_lengths(p, hmax, uniform); s != Status::kOk) return s;
@@ -306,15 +320,15 @@ struct PairFinder::Impl {
         detail::plan_layout(Dim, n, bounds, scale * hmax, automatic ? nullptr : req.data());
     const std::int64_t max_cells = detail::max_cells(n);
     for (;;) {
-      detail::choose_axis_order(Dim, p.x, n, layout);
+      detail::choose_axis_order(Dim, X.data(), n, layout);
       double needed = 0.0;
-      if (detail::build_grid<Dim>(p.x, n, layout, max_cells, grid_parts, grid, needed)) break;
+      if (detail::build_grid<Dim>(X.data(), n, layout, max_cells, grid_parts, grid, needed)) break;
       detail::coarsen_layout(Dim, bounds, needed, max_cells, layout);
     }
     for (int d = 0; d < Dim; ++d) used[d] = layout.n[d];
 
     SearchInput in;
-    in.filter.x = p.x;
+    in.filter.x = X.data();
     in.filter.h = p.h;
     in.filter.scale = scale;
     in.filter.threshold = uniform ? detail::sqrt_threshold(scale * p.h[0]) : 0.0;
