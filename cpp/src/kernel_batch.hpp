@@ -62,6 +62,13 @@ struct VecFactors {
 // m ? a : b lane by lane (a macro, so that no function returns a vector).
 #define SELECT(m, a, b) ((m) ? (a) : (b))
 
+// Lanes of a and b (numbered 0-3 and 4-7) picked into one vector.
+#if defined(__clang__)
+#define BGRID_SHUFFLE(a, b, i0, i1, i2, i3) __builtin_shufflevector(a, b, i0, i1, i2, i3)
+#else
+#define BGRID_SHUFFLE(a, b, i0, i1, i2, i3) __builtin_shuffle(a, b, VecM{i0, i1, i2, i3})
+#endif
+
 template <int Dim, KernelType Kind>
 inline void kernel_lanes(const VecD* dx, const VecD& r2, const VecFactors<Dim, Kind>& f, VecD& w,
                          VecD* g) {
@@ -142,10 +149,25 @@ inline void kernel_batch(int m, double (&dx)[Dim][kCapacity], double (&r2)[kCapa
       std::memcpy(&vh, &hbar[e], sizeof(VecD));
       kernel_lanes<Dim, Kind>(vdx, vr2, VecFactors<Dim, Kind>(vh), vw, vg);
     }
-    const int lanes = m - e < kLanes ? m - e : kLanes;
-    for (int l = 0; l < lanes; ++l) {
-      w[e + l] = vw[l];
-      for (int d = 0; d < Dim; ++d) dwdx[(e + l) * Dim + d] = vg[d][l];
+    if (m - e >= kLanes) {
+      // A full group: whole-vector stores (dwdx interleaved as dwdx(d, pair)).
+      std::memcpy(w + e, &vw, sizeof vw);
+      if constexpr (Dim == 1) {
+        std::memcpy(dwdx + e, &vg[0], sizeof(VecD));
+      } else if constexpr (Dim == 2) {
+        const VecD lo = BGRID_SHUFFLE(vg[0], vg[1], 0, 4, 1, 5);
+        const VecD hi = BGRID_SHUFFLE(vg[0], vg[1], 2, 6, 3, 7);
+        std::memcpy(dwdx + 2 * e, &lo, sizeof lo);
+        std::memcpy(dwdx + 2 * e + kLanes, &hi, sizeof hi);
+      } else {
+        for (int l = 0; l < kLanes; ++l)
+          for (int d = 0; d < Dim; ++d) dwdx[(e + l) * Dim + d] = vg[d][l];
+      }
+    } else {
+      for (int l = 0; l < m - e; ++l) {
+        w[e + l] = vw[l];
+        for (int d = 0; d < Dim; ++d) dwdx[(e + l) * Dim + d] = vg[d][l];
+      }
     }
   }
 }
@@ -153,5 +175,6 @@ inline void kernel_batch(int m, double (&dx)[Dim][kCapacity], double (&r2)[kCapa
 }  // namespace bgrid::detail
 
 #undef SELECT
+#undef BGRID_SHUFFLE
 
 #endif  // BGRID_SRC_KERNEL_BATCH_HPP
