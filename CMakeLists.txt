@@ -33,6 +33,7 @@ include(GNUInstallDirs)
 add_subdirectory(cpp)
 add_subdirectory(fortran)
 add_subdirectory(legacy_sph)
+include(BgridInstall)
 
 if(BGRID_BUILD_TESTS)
   enable_testing()

@@ -34,8 +34,15 @@ foreach(target bgrid_objects bgrid bgrid_shared)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(${target} PUBLIC cxx_std_17)
-  target_link_libraries(${target} PUBLIC Eigen3::Eigen)
-  if(BGRID_ENABLE_OPENMP)
-    target_link_libraries(${target} PUBLIC OpenMP::OpenMP_CXX)
-  endif()
 endforeach()
+
+# Eigen and OpenMP are implementation details: no public header includes them, so users of the
+# library need neither. The OpenMP runtime is linked into the shared library; users of the static
+# library link it by name (in the build tree through the OpenMP target).
+target_link_libraries(bgrid_objects PRIVATE Eigen3::Eigen)
+if(BGRID_ENABLE_OPENMP)
+  target_link_libraries(bgrid_objects PRIVATE OpenMP::OpenMP_CXX)
+  target_link_libraries(bgrid_shared PRIVATE OpenMP::OpenMP_CXX)
+  target_link_libraries(bgrid INTERFACE
+    $<BUILD_INTERFACE:OpenMP::OpenMP_CXX> $<INSTALL_INTERFACE:${OpenMP_CXX_LIB_NAMES}>)
+endif()

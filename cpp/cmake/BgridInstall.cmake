@@ -1,0 +1,54 @@
+# Installs bgrid like a library people trust: static and shared libraries, the C and C++
+# headers, bgrid.mod under a compiler-specific include folder, the compiler-neutral bgrid.fi, the
+# drop-in sources, a CMake package (find_package(bgrid): bgrid::bgrid, bgrid::bgrid_static,
+# bgrid::fortran, bgrid::fortran_static, bgrid::dropin, with a version file) and the pkg-config
+# files bgrid.pc and bgrid-fortran.pc. The package and the .pc files are relocatable: they find
+# the prefix from their own location, so `cmake --install build --prefix <anywhere>` works.
+include(CMakePackageConfigHelpers)
+
+set(BGRID_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/bgrid)
+set(BGRID_DROPIN_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/bgrid/dropin)
+
+# In the package bgrid::bgrid is the shared library and bgrid::bgrid_static the static one.
+set_target_properties(bgrid PROPERTIES EXPORT_NAME bgrid_static)
+set_target_properties(bgrid_shared PROPERTIES EXPORT_NAME bgrid)
+
+install(TARGETS bgrid bgrid_shared bgrid_fortran bgrid_fortran_shared bgrid_dropin
+  EXPORT bgridTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/cpp/include/bgrid
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.h" PATTERN "*.hpp")
+install(FILES ${PROJECT_BINARY_DIR}/cpp/include/bgrid/version.h
+              ${PROJECT_SOURCE_DIR}/fortran/bgrid.fi
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bgrid)
+install(FILES ${BGRID_FORTRAN_MODULE_DIR}/bgrid.mod DESTINATION ${BGRID_FORTRAN_MODULE_INSTALL_DIR})
+install(DIRECTORY ${BGRID_DROPIN_DIR}/ DESTINATION ${BGRID_DROPIN_INSTALL_DIR}
+  FILES_MATCHING PATTERN "*.f")
+
+install(EXPORT bgridTargets NAMESPACE bgrid:: DESTINATION ${BGRID_CMAKE_INSTALL_DIR})
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/bgridConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/bgridConfig.cmake
+  INSTALL_DESTINATION ${BGRID_CMAKE_INSTALL_DIR}
+  PATH_VARS BGRID_DROPIN_INSTALL_DIR)
+# 0.x releases may change the API between minor versions.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/bgridConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/bgridConfig.cmake ${PROJECT_BINARY_DIR}/bgridConfigVersion.cmake
+  DESTINATION ${BGRID_CMAKE_INSTALL_DIR})
+
+# pkg-config: the prefix relative to the .pc file's folder.
+file(RELATIVE_PATH BGRID_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" BGRID_PC_TO_PREFIX "${BGRID_PC_TO_PREFIX}")
+set(BGRID_PC_LIBS_PRIVATE "-lm -lpthread")
+if(BGRID_ENABLE_OPENMP)
+  set(BGRID_PC_LIBS_PRIVATE "-lgomp ${BGRID_PC_LIBS_PRIVATE}")
+endif()
+foreach(pc bgrid bgrid-fortran)
+  configure_file(${CMAKE_CURRENT_LIST_DIR}/${pc}.pc.in ${PROJECT_BINARY_DIR}/${pc}.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()
