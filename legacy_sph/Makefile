@@ -4,6 +4,8 @@
 #   make shock_tube_direct    one of them
 #   make BUILD=/tmp/sph FC=gfortran FFLAGS="-O2 -ffp-contract=off -Wall"   elsewhere, other flags
 #   make clean
+#   make bgrid                the two scenes with bgrid's drop-in (needs bgrid installed, found
+#                             with pkg-config: PKG_CONFIG_PATH=<prefix>/lib/pkgconfig make bgrid)
 #
 # Each program is all of src/*.f compiled against one scene's param.inc (scenes/<scene>/), with
 # the PARAMETER nnps set by sed, in its own folder build/<program>/. A program is declared by
@@ -34,7 +36,7 @@ all: $(PROGRAMS)
 # sph_object(<name>,<source>): compile one source for program <name>.
 define sph_object
 $(BUILD)/$(1)/$(basename $(notdir $(2))).o: $(2) $(BUILD)/$(1)/param.inc $(SPH_INCLUDES)
-	$$(FC) $$(FFLAGS) -I$(BUILD)/$(1) -Isrc -c $(2) -o $$@
+	$$(FC) $$(FFLAGS) $$(EXTRA_FFLAGS_$(1)) -I$(BUILD)/$(1) -Isrc -c $(2) -o $$@
 endef
 
 # sph_program(<name>,<scene>,<nnps>,<sources>,<libraries>): the program build/bin/<name>.
@@ -53,6 +55,27 @@ $(eval $(call sph_program,shock_tube_direct,shock_tube,1,$(SPH_SOURCES),))
 $(eval $(call sph_program,shear_cavity_direct,shear_cavity,1,$(SPH_SOURCES),))
 $(eval $(call sph_program,shock_tube_linklist,shock_tube,2,$(SPH_SOURCES),))
 $(eval $(call sph_program,shear_cavity_linklist,shear_cavity,2,$(SPH_SOURCES),))
+
+# The same programs with bgrid's drop-in in place of direct_find.f and link_list.f, the way a user
+# swaps the files in an old makefile: the drop-in's folder, its include flags and its libraries
+# all come from pkg-config.
+BGRID_PROGRAMS := shock_tube_bgrid shear_cavity_bgrid
+.PHONY: bgrid $(BGRID_PROGRAMS)
+ifeq ($(shell pkg-config --exists bgrid 2>/dev/null && echo yes),yes)
+BGRID_DROPIN := $(shell pkg-config --variable=dropindir bgrid)
+BGRID_SOURCES := $(filter-out src/direct_find.f src/link_list.f,$(SPH_SOURCES)) \
+  $(addprefix $(BGRID_DROPIN)/,direct_find.f link_list.f bgrid_dropin.f)
+BGRID_LIBS := $(shell pkg-config --libs bgrid)
+bgrid: $(BGRID_PROGRAMS)
+EXTRA_FFLAGS_shock_tube_bgrid := $(shell pkg-config --cflags bgrid)
+EXTRA_FFLAGS_shear_cavity_bgrid := $(shell pkg-config --cflags bgrid)
+$(eval $(call sph_program,shock_tube_bgrid,shock_tube,1,$(BGRID_SOURCES),$(BGRID_LIBS)))
+$(eval $(call sph_program,shear_cavity_bgrid,shear_cavity,1,$(BGRID_SOURCES),$(BGRID_LIBS)))
+else
+bgrid $(BGRID_PROGRAMS):
+	@echo "bgrid is not installed where pkg-config looks (set PKG_CONFIG_PATH=<prefix>/lib/pkgconfig)"
+	@exit 1
+endif
 
 clean:
 	rm -rf $(BUILD)
