@@ -112,7 +112,9 @@ BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i,
   const __m256d scale = _mm256_set1_pd(in.scale);
   const __m128i vi = _mm_set1_epi32(i);
   int m = b.m;
-  // Full vectors, then one masked vector for the last 1..3 candidates.
+  // Full vectors, then one masked vector for the last 1..3 candidates. The lanes that are off
+  // take x_i itself, so that they compute dx = 0: x_i - 0 could overflow when squared (under
+  // -ffpe-trap every lane's exceptions count).
   const __m128i lane = _mm_set_epi32(3, 2, 1, 0);
   for (; p < stop; p += 4) {
     const std::int64_t left = stop - p;
@@ -124,16 +126,16 @@ BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i,
     if constexpr (Dim == 2) idx = _mm256_add_epi64(idx, idx);
     if constexpr (Dim == 3) idx = _mm256_add_epi64(idx, _mm256_add_epi64(idx, idx));
     const __m256d zero = _mm256_setzero_pd();
-    const __m256d d0 = _mm256_sub_pd(vxi[0], _mm256_mask_i64gather_pd(zero, in.x, idx, live, 8));
+    const __m256d d0 = _mm256_sub_pd(vxi[0], _mm256_mask_i64gather_pd(vxi[0], in.x, idx, live, 8));
     __m256d r2 = _mm256_mul_pd(d0, d0);
     if constexpr (Dim >= 2) {
       const __m256d d1 =
-          _mm256_sub_pd(vxi[1], _mm256_mask_i64gather_pd(zero, in.x + 1, idx, live, 8));
+          _mm256_sub_pd(vxi[1], _mm256_mask_i64gather_pd(vxi[1], in.x + 1, idx, live, 8));
       r2 = _mm256_add_pd(r2, _mm256_mul_pd(d1, d1));
     }
     if constexpr (Dim >= 3) {
       const __m256d d2 =
-          _mm256_sub_pd(vxi[2], _mm256_mask_i64gather_pd(zero, in.x + 2, idx, live, 8));
+          _mm256_sub_pd(vxi[2], _mm256_mask_i64gather_pd(vxi[2], in.x + 2, idx, live, 8));
       r2 = _mm256_add_pd(r2, _mm256_mul_pd(d2, d2));
     }
     __m256d ok;
@@ -173,7 +175,8 @@ BGRID_TARGET_AVX512 inline void filter_avx512(const FilterInput& in, std::int32_
   const __m512d zero = _mm512_setzero_pd();
   int m = b.m;
   // Full vectors, then one masked vector for the last 1..7 candidates (masked loads and gathers
-  // do not touch the lanes that are off).
+  // do not touch the lanes that are off; those take x_i, so that they compute dx = 0: x_i - 0
+  // could overflow when squared, and under -ffpe-trap every lane's exceptions count).
   for (; p < stop; p += 8) {
     const std::int64_t left = stop - p;
     const __mmask8 live = left >= 8 ? all : static_cast<__mmask8>((1u << left) - 1u);
@@ -181,16 +184,16 @@ BGRID_TARGET_AVX512 inline void filter_avx512(const FilterInput& in, std::int32_
     __m512i idx = _mm512_maskz_cvtepi32_epi64(all, j);
     if constexpr (Dim == 2) idx = _mm512_add_epi64(idx, idx);
     if constexpr (Dim == 3) idx = _mm512_add_epi64(idx, _mm512_add_epi64(idx, idx));
-    const __m512d d0 = _mm512_sub_pd(vxi[0], _mm512_mask_i64gather_pd(zero, live, idx, in.x, 8));
+    const __m512d d0 = _mm512_sub_pd(vxi[0], _mm512_mask_i64gather_pd(vxi[0], live, idx, in.x, 8));
     __m512d r2 = _mm512_mul_pd(d0, d0);
     if constexpr (Dim >= 2) {
       const __m512d d1 =
-          _mm512_sub_pd(vxi[1], _mm512_mask_i64gather_pd(zero, live, idx, in.x + 1, 8));
+          _mm512_sub_pd(vxi[1], _mm512_mask_i64gather_pd(vxi[1], live, idx, in.x + 1, 8));
       r2 = _mm512_add_pd(r2, _mm512_mul_pd(d1, d1));
     }
     if constexpr (Dim >= 3) {
       const __m512d d2 =
-          _mm512_sub_pd(vxi[2], _mm512_mask_i64gather_pd(zero, live, idx, in.x + 2, 8));
+          _mm512_sub_pd(vxi[2], _mm512_mask_i64gather_pd(vxi[2], live, idx, in.x + 2, 8));
       r2 = _mm512_add_pd(r2, _mm512_mul_pd(d2, d2));
     }
     __mmask8 ok;

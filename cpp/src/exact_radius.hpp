@@ -13,12 +13,14 @@ namespace bgrid::detail {
  * IEEE sqrt is correctly rounded and therefore monotone, so for every r2 >= 0 (including +Inf)
  *   sqrt(r2) < R   <=>   r2 < t.
  * R*R is within a few units in the last place of t, so the search below takes a handful of
- * steps; it also copes with R*R overflowing to +Inf or underflowing to a subnormal or 0.
+ * steps; it also copes with R*R underflowing to a subnormal or 0, and raises no overflow.
  */
 inline double sqrt_threshold(double R) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   if (!(R > 0.0)) return 0.0;
-  if (R == kInf) return kInf;
+  // sqrt(DBL_MAX) is the double below 2^512: from 2^512 on, only t = +Inf satisfies
+  // sqrt(t) >= R, and R*R would overflow (a trap under -ffpe-trap=overflow).
+  if (R >= 0x1p512) return kInf;
   double t = R * R;
   while (t > 0.0 && std::sqrt(std::nextafter(t, 0.0)) >= R) t = std::nextafter(t, 0.0);
   while (!(std::sqrt(t) >= R)) t = std::nextafter(t, kInf);

@@ -45,9 +45,15 @@ void set_inverse_widths(int dim, const Bounds& b, GridLayout& layout) {
 }  // namespace
 
 double conservative_reach(double radius, double max_abs) {
-  if (!(radius < kInf)) return kInf;
+  // Beyond DBL_MAX/2 the sum could overflow (a trap under -ffpe-trap): +Inf means the same here,
+  // since plan_layout clamps the reach to the extent.
+  if (!(radius <= 0x1p1022) || !(max_abs <= 0x1p1022)) return kInf;
   constexpr double kRel = 0x1p-40, kAbs = 0x1p-520;
   return radius * (1.0 + kRel) + max_abs * kRel + kAbs;
+}
+
+double support_radius(double scale, double h) {
+  return h <= std::numeric_limits<double>::max() / scale ? scale * h : kInf;
 }
 
 std::int64_t max_cells(std::int64_t n) {
@@ -57,17 +63,21 @@ std::int64_t max_cells(std::int64_t n) {
 GridLayout plan_layout(int dim, std::int64_t n, const Bounds& bounds, double radius,
                        const int* requested) {
   GridLayout layout;
-  layout.reach = conservative_reach(radius, bounds.max_abs);
-  const double reach = layout.reach;
+  const double reach = conservative_reach(radius, bounds.max_abs);
+  const double cap = static_cast<double>(max_axis_cells(n));
+  double widest = 0.0;
   for (int d = 0; d < dim; ++d) {
     const double extent = bounds.hi[d] - bounds.lo[d];
+    widest = std::max(widest, extent);
     double want;
     if (requested != nullptr) {
       want = requested[d];
     } else if (n < kAutoSingleCellBelow) {
       want = 1.0;
     } else {
-      want = extent / (kAutoCellWidth[dim - 1] * radius);
+      // extent / width without overflowing (a wide box and a tiny h), capped.
+      const double width = kAutoCellWidth[dim - 1] * radius;
+      want = extent < width * cap || width >= 1.0 ? extent / width : cap;
     }
     // Cap: cells at least reach/k wide (a NaN or infinite ratio gives one cell).
     const double by_width = std::floor(extent * kMinCellsPerReach[dim - 1] / reach);
@@ -75,6 +85,9 @@ GridLayout plan_layout(int dim, std::int64_t n, const Bounds& bounds, double rad
     want = std::min(want, by_width);
     layout.n[d] = clamp_divisions(want, max_axis_cells(n));
   }
+  // A reach beyond the widest extent reaches every cell of every axis, as the extent itself
+  // does; the clamp keeps x -/+ reach finite (no overflow, and no 0 * Inf in the cell index).
+  layout.reach = std::min(reach, widest);
   set_inverse_widths(dim, bounds, layout);
   return layout;
 }

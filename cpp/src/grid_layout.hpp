@@ -29,6 +29,9 @@ struct Bounds {
  */
 double conservative_reach(double radius, double max_abs);
 
+/// scale * h, or +Inf where that would overflow (the layout treats both alike).
+double support_radius(double scale, double h);
+
 /// The most cells a grid may have for n particles (dense storage stays O(n)).
 std::int64_t max_cells(std::int64_t n);
 

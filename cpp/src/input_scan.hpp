@@ -3,6 +3,7 @@
 #ifndef BGRID_SRC_INPUT_SCAN_HPP
 #define BGRID_SRC_INPUT_SCAN_HPP
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -11,12 +12,31 @@
 
 namespace bgrid::detail {
 
+/// The lanes of v that are finite, decided on the bits: arithmetic on +-Inf (Inf - Inf) or a
+/// comparison with NaN would raise "invalid", which traps under -ffpe-trap.
+/// (Out-parameter: vectors are not returned by value, see kernel_batch.hpp.)
+inline void finite_lanes(const VecD& v, VecM& finite) {
+  VecM bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  const std::int64_t exponent = 0x7ff0000000000000;
+  finite = (bits & exponent) != exponent;
+}
+
 /// Bounds of x(Dim, j) for j in [j0, j1): lo and hi per axis. Returns false if any of the
 /// coordinates is NaN or infinite (the bounds are then meaningless).
 template <int Dim>
 inline bool scan_coordinate_bounds(const double* x, std::int64_t j0, std::int64_t j1, double* lo,
                                    double* hi) {
-  for (int d = 0; d < Dim; ++d) lo[d] = hi[d] = x[j0 * Dim + d];
+  // The first finite value of each axis seeds its bounds (any will do if some are not finite).
+  for (int d = 0; d < Dim; ++d) {
+    lo[d] = hi[d] = 0.0;
+    for (std::int64_t j = j0; j < j1; ++j) {
+      if (std::isfinite(x[j * Dim + d])) {
+        lo[d] = hi[d] = x[j * Dim + d];
+        break;
+      }
+    }
+  }
   // Dim vectors of kLanes values cover kLanes particles; lane l of vector k holds axis
   // (k * kLanes + l) % Dim, the same in every block.
   VecD vlo[Dim], vhi[Dim];
@@ -30,7 +50,10 @@ inline bool scan_coordinate_bounds(const double* x, std::int64_t j0, std::int64_
     for (int k = 0; k < Dim; ++k) {
       VecD v;
       std::memcpy(&v, p + k * kLanes, sizeof v);
-      finite &= (v - v) == 0.0;  // false for NaN and +-Inf
+      VecM ok;
+      finite_lanes(v, ok);
+      finite &= ok;
+      v = ok ? v : vlo[k];
       vlo[k] = v < vlo[k] ? v : vlo[k];
       vhi[k] = v > vhi[k] ? v : vhi[k];
     }
@@ -47,27 +70,34 @@ inline bool scan_coordinate_bounds(const double* x, std::int64_t j0, std::int64_
   for (std::int64_t e = p - x; e < j1 * Dim; ++e) {
     const double v = x[e];
     const int d = static_cast<int>(e % Dim);
-    ok = ok && (v - v) == 0.0;
+    if (!std::isfinite(v)) {
+      ok = false;
+      continue;
+    }
     lo[d] = v < lo[d] ? v : lo[d];
     hi[d] = v > hi[d] ? v : hi[d];
   }
   return ok;
 }
 
-/// The largest of h[j0, j1), whether all are finite and > 0, and whether all equal h0.
+/// The largest of h[j0, j1), whether all are finite and > 0, and whether all equal h0. (hmax is
+/// meaningful only when they are valid.)
 inline void scan_smoothing_lengths(const double* h, std::int64_t j0, std::int64_t j1, double h0,
                                    double& hmax, bool& valid, bool& equal) {
-  VecD vmax = VecD{} + h[j0];
+  VecD vmax{};
   VecM good = VecM{} == 0, same = VecM{} == 0;
   std::int64_t j = j0;
   for (; j + kLanes <= j1; j += kLanes) {
     VecD v;
     std::memcpy(&v, h + j, sizeof v);
-    good &= (v > 0.0) & ((v - v) == 0.0);
+    VecM ok;
+    finite_lanes(v, ok);
+    v = ok ? v : VecD{};  // a NaN must not reach a comparison; 0 is invalid anyway
+    good &= ok & (v > 0.0);
     same &= v == h0;
     vmax = v > vmax ? v : vmax;
   }
-  hmax = h[j0];
+  hmax = 0.0;
   valid = equal = true;
   for (int l = 0; l < kLanes; ++l) {
     valid = valid && good[l] != 0;
@@ -76,7 +106,11 @@ inline void scan_smoothing_lengths(const double* h, std::int64_t j0, std::int64_
   }
   for (; j < j1; ++j) {
     const double v = h[j];
-    valid = valid && v > 0.0 && (v - v) == 0.0;
+    if (!std::isfinite(v)) {
+      valid = false;
+      continue;
+    }
+    valid = valid && v > 0.0;
     equal = equal && v == h0;
     hmax = v > hmax ? v : hmax;
   }

@@ -72,7 +72,7 @@ struct VecFactors {
 template <int Dim, KernelType Kind>
 inline void kernel_lanes(const VecD* dx, const VecD& r2, const VecFactors<Dim, Kind>& f, VecD& w,
                          VecD* g) {
-  const VecD zero{};
+  const VecD zero{}, one = zero + 1.0;
   VecD r;
   for (int l = 0; l < kLanes; ++l) r[l] = std::sqrt(r2[l]);
   const VecD q = r / f.h;
@@ -88,8 +88,10 @@ inline void kernel_lanes(const VecD* dx, const VecD& r2, const VecFactors<Dim, K
     const VecD c = num / SELECT(b1, f.h2, f.h);
     w = SELECT(b1, w1, SELECT(b2, w2, zero));
     const VecM none = ~(b1 | b2);
+    // dx/r only where the Fortran divides (r > 0 there): another lane's r may be 0.
+    const VecD r_safe = SELECT(b2, r, one);
     for (int d = 0; d < Dim; ++d) {
-      const VecD dx_r = dx[d] / r;
+      const VecD dx_r = dx[d] / r_safe;
       g[d] = SELECT(none, zero, c * SELECT(b1, dx[d], dx_r));
     }
   } else if constexpr (Kind == KernelType::kGaussian) {
@@ -114,11 +116,16 @@ inline void kernel_lanes(const VecD* dx, const VecD& r2, const VecFactors<Dim, K
         SELECT(b1, poly, SELECT(b2, (b4 * 30.0 - a4 * 5.0) * f.factor, (-(a4 * 5.0)) * f.factor));
     const VecD c = num / SELECT(b1, f.h2, f.h);
     w = SELECT(b1, w1, SELECT(b2, w2, SELECT(b3, w3, zero)));
-    const VecM none = ~(b1 | b2 | b3);
+    const VecM outer = b2 | b3;
+    const VecM none = ~(b1 | outer);
+    // As in LiuKernel::gradient: operands are selected, so that only the operations of each
+    // lane's own branch run (dx/r where r > 0; the inner factor as a multiplication by 1, which
+    // is exact, in the outer branches).
+    const VecD r_safe = SELECT(outer, r, one);
+    const VecD inner_factor = SELECT(b1, f.factor, one);
     for (int d = 0; d < Dim; ++d) {
-      const VecD g_in = (c * dx[d]) * f.factor;
-      const VecD g_out = c * (dx[d] / r);
-      g[d] = SELECT(none, zero, SELECT(b1, g_in, g_out));
+      const VecD dx_r = dx[d] / r_safe;
+      g[d] = SELECT(none, zero, (c * SELECT(b1, dx[d], dx_r)) * inner_factor);
     }
   }
 }
@@ -126,16 +133,18 @@ inline void kernel_lanes(const VecD* dx, const VecD& r2, const VecFactors<Dim, K
 /**
  * The kernels of m pairs: dx[d][e], r2[e] and (variable h) hbar[e] in, w[e] and
  * dwdx[e*Dim + d] out. The input arrays must have room for m rounded up to kLanes; the lanes
- * past m are filled with harmless values and their results dropped.
+ * past m repeat the last pair and their results are dropped. (A repeated pair performs only
+ * operations that a real pair performs, so it cannot raise a floating-point exception of its own;
+ * made-up values could, e.g. q = 1/h overflowing q*q for a tiny h.)
  */
 template <int Dim, KernelType Kind, bool kUniform, int kCapacity>
 inline void kernel_batch(int m, double (&dx)[Dim][kCapacity], double (&r2)[kCapacity], double* hbar,
                          const KernelFactors& uniform, double* w, double* dwdx) {
   static_assert(kCapacity % kLanes == 0);
   for (int e = m; e < ((m + kLanes - 1) / kLanes) * kLanes; ++e) {
-    for (int d = 0; d < Dim; ++d) dx[d][e] = 0.0;
-    r2[e] = 1.0;
-    if constexpr (!kUniform) hbar[e] = 1.0;
+    for (int d = 0; d < Dim; ++d) dx[d][e] = dx[d][m - 1];
+    r2[e] = r2[m - 1];
+    if constexpr (!kUniform) hbar[e] = hbar[m - 1];
   }
   const VecFactors<Dim, Kind> fu(uniform);
   for (int e = 0; e < m; e += kLanes) {

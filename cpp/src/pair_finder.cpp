@@ -135,19 +135,19 @@ struct PairFinder::Impl {
                                                        lo.data(), hi.data());
       }
     }
-    bool finite = true;
-    Point lo = X.col(0).array(), hi = lo;
+    // Finiteness first: a NaN must not reach a comparison (it would raise "invalid").
     for (int part = 0; part < parts; ++part) {
-      finite = finite && part_ok[part];
-      lo = lo.min(Eigen::Map<const Point>(part_bounds + part * 2 * Dim));
-      hi = hi.max(Eigen::Map<const Point>(part_bounds + part * 2 * Dim + Dim));
-    }
-    if (!finite) {
+      if (part_ok[part]) continue;
       for (std::int64_t j = 0; j < n; ++j)
         for (int d = 0; d < Dim; ++d)
           if (!std::isfinite(X(d, j)))
             return fail(Status::kNonFiniteCoordinate, "particle %lld: x(%d) is %s",
                         static_cast<long long>(j + 1), d + 1, describe_nonfinite(X(d, j)));
+    }
+    Point lo = X.col(0).array(), hi = lo;
+    for (int part = 0; part < parts; ++part) {
+      lo = lo.min(Eigen::Map<const Point>(part_bounds + part * 2 * Dim));
+      hi = hi.max(Eigen::Map<const Point>(part_bounds + part * 2 * Dim + Dim));
     }
     for (int d = 0; d < Dim; ++d) {
       b.lo[d] = lo[d];
@@ -164,7 +164,7 @@ struct PairFinder::Impl {
     };
     if (p.nh == 1) {
       const double v = p.h[0];
-      if (!(v > 0.0) || !std::isfinite(v)) {
+      if (!std::isfinite(v) || !(v > 0.0)) {
         if (describe(v) != nullptr)
           return fail(Status::kInvalidSmoothingLength, "h (one for all particles) %s", describe(v));
         return fail(Status::kInvalidSmoothingLength,
@@ -180,7 +180,7 @@ struct PairFinder::Impl {
     if (!valid) {
       for (std::int64_t j = 0; j < p.n; ++j) {
         const double v = p.h[j];
-        if (v > 0.0 && std::isfinite(v)) continue;
+        if (std::isfinite(v) && v > 0.0) continue;
         if (describe(v) != nullptr)
           return fail(Status::kInvalidSmoothingLength, "particle %lld: h %s",
                       static_cast<long long>(j + 1), describe(v));
@@ -188,9 +188,10 @@ struct PairFinder::Impl {
                     static_cast<long long>(j + 1), v);
       }
     }
-    // Equal h give hbar = (h + h)/2 = h exactly unless h + h overflows; then the uniform search
-    // makes the same decisions and kernel calls as the per-pair one, only faster.
-    uniform = equal && std::isfinite(h0 + h0);
+    // Equal h give hbar = (h + h)/2 = h exactly unless h + h overflows (from 2^1023 on); then
+    // the uniform search makes the same decisions and kernel calls as the per-pair one, only
+    // faster.
+    uniform = equal && h0 < 0x1p1023;
     return Status::kOk;
   }
 
@@ -316,8 +317,8 @@ struct PairFinder::Impl {
     const std::array<int, 3>& req = requested[Dim - 1];
     const bool automatic =
         std::all_of(req.begin(), req.begin() + Dim, [](int v) { return v == 0; });
-    GridLayout layout =
-        detail::plan_layout(Dim, n, bounds, scale * hmax, automatic ? nullptr : req.data());
+    GridLayout layout = detail::plan_layout(Dim, n, bounds, detail::support_radius(scale, hmax),
+                                            automatic ? nullptr : req.data());
     const std::int64_t max_cells = detail::max_cells(n);
     for (;;) {
       detail::choose_axis_order(Dim, X.data(), n, layout);
@@ -331,7 +332,8 @@ struct PairFinder::Impl {
     in.filter.x = X.data();
     in.filter.h = p.h;
     in.filter.scale = scale;
-    in.filter.threshold = uniform ? detail::sqrt_threshold(scale * p.h[0]) : 0.0;
+    in.filter.threshold =
+        uniform ? detail::sqrt_threshold(detail::support_radius(scale, p.h[0])) : 0.0;
     in.filter.outer = grid.outer.data();
     in.h0 = p.h[0];
     in.inner = grid.inner.data();

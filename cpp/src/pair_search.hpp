@@ -155,16 +155,24 @@ struct WriteSink {
   std::int64_t k;
   bool stream;  // streaming stores (large outputs); finish() must be called after the last batch
   KernelFactors uniform_factors{};
+  bool have_factors = false;
 
   WriteSink(const SearchInput& input, const SearchOutput& output, int* counts, std::int64_t k0,
             bool streaming)
-      : in(input), out(output), countiac(counts), k(k0), stream(streaming) {
-    if constexpr (kUniform && kKernel) uniform_factors = Kernel::factors(in.h0);
-  }
+      : in(input), out(output), countiac(counts), k(k0), stream(streaming) {}
 
   inline void operator()(const Batch& b) {
     const std::int64_t room = std::max<std::int64_t>(0, out.capacity - k);
     const int mw = static_cast<int>(std::min<std::int64_t>(b.m, room));
+    if constexpr (kUniform && kKernel) {
+      // Only once there is a pair: the legacy code computes the factors for each pair, and for
+      // no pair at all it raises none of the exceptions that, say, 15/(7 pi h h) with h*h = 0
+      // would.
+      if (!have_factors && mw > 0) {
+        uniform_factors = Kernel::factors(in.h0);
+        have_factors = true;
+      }
+    }
     if (stream) {
       alignas(64) int pi[kBatch], pj[kBatch];
       for (int e = 0; e < mw; ++e) {

@@ -25,6 +25,17 @@ target_link_libraries(bgrid_allocation_tests PRIVATE
   bgrid GTest::gtest_main bgrid_warnings bgrid_exact_fp bgrid_native)
 gtest_discover_tests(bgrid_allocation_tests DISCOVERY_TIMEOUT 60)
 
+# The finder with floating-point traps on (invalid, division by zero, overflow), as Fortran
+# programs built with -ffpe-trap run it. A trap kills the process, so this suite has its own
+# executable (and CTest runs each of its tests in a process of its own).
+add_executable(bgrid_fpe_tests fpe_test.cpp)
+target_include_directories(bgrid_fpe_tests PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/cpp/src)  # simd_isa.hpp, to run every instruction set
+target_link_libraries(bgrid_fpe_tests PRIVATE
+  bgrid GTest::gtest_main bgrid_warnings bgrid_exact_fp bgrid_native)
+gtest_discover_tests(bgrid_fpe_tests DISCOVERY_TIMEOUT 60)
+
 # The kernels against legacy_sph's Fortran kernel, bit for bit: one executable per (dim, skf),
 # each with the Fortran routine compiled against a generated param.inc. kernel.f is copied next
 # to its param.inc, because Fortran looks for included files beside the source first. It is

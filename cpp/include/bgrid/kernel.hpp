@@ -26,7 +26,8 @@
  *
  * The quintic gradient for q <= 1 is the polynomial the original codes use (-120 + 120q - 50q^2),
  * not the derivative of the quintic W; see the legacy specification. No branch reachable with
- * r = 0 divides by r, so kernel(0, ...) is finite. For q outside the support (and for a NaN q)
+ * r = 0 divides by r, so kernel(0, ...) is finite and, like the Fortran, raises no
+ * floating-point exception. For q outside the support (and for a NaN q)
  * W and the gradient are 0.
  */
 #ifndef BGRID_KERNEL_HPP
@@ -189,16 +190,19 @@ struct LiuKernel {
   static inline double gradient(double c, int form, double dx, double r, const KernelFactors& f) {
     // Every operand is computed unconditionally and only then selected: a division under a
     // condition would keep the compiler from vectorising the loop (it may not speculate it).
+    // What is selected are the operands, not the results, so that no operation runs that the
+    // Fortran would not run on the same pair: dx is divided by r only in the outer form (r > 0
+    // there; r = 0 would raise "invalid" or "division by zero" under -ffpe-trap), and the
+    // quintic inner form's extra factor becomes a multiplication by 1 elsewhere (exact).
     double g;
     if constexpr (Kind == KernelType::kCubicSpline) {
-      const double dx_r = dx / r;
+      const double dx_r = dx / (form == kOuter ? r : 1.0);
       g = c * (form == kInner ? dx : dx_r);
     } else if constexpr (Kind == KernelType::kGaussian) {
       g = c * (-(((dx * 2.0) / f.h) / f.h));
     } else {
-      const double g_in = (c * dx) * f.factor;
-      const double g_out = c * (dx / r);
-      g = form == kInner ? g_in : g_out;
+      const double dx_r = dx / (form == kOuter ? r : 1.0);
+      g = (c * (form == kInner ? dx : dx_r)) * (form == kInner ? f.factor : 1.0);
     }
     return form == kZero ? 0.0 : g;
   }
