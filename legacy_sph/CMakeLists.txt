@@ -22,9 +22,9 @@ set(LEGACY_SPH_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "legacy_sph source
 set(LEGACY_SPH_MAIN sph.f CACHE INTERNAL "legacy_sph main program")
 set(LEGACY_SPH_SOURCES
   art_heat.f art_visc.f av_vel.f density.f direct_find.f eos.f external_force.f grid_geom.f
-  hsml.f init_grid.f input.f internal_force.f kernel.f link_list.f output.f part_timers.f
-  run_config.f single_step.f time_elapsed.f time_integration.f time_print.f viscosity.f
-  virt_part.f
+  guard.f hsml.f init_grid.f input.f internal_force.f kernel.f link_list.f output.f
+  part_timers.f run_config.f scene_cases.f single_step.f time_elapsed.f time_integration.f
+  time_print.f viscosity.f virt_part.f vtk.f
   CACHE INTERNAL "legacy_sph sources without the main program")
 
 # _legacy_sph_prepare(<name> <with_main> <args>...): writes <name>'s param.inc and sets

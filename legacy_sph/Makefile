@@ -23,9 +23,9 @@ FFLAGS ?= -O2 -ffp-contract=off -Wall -Wno-unused-dummy-argument
 BUILD ?= build
 
 SPH_SOURCES := $(addprefix src/,sph.f art_heat.f art_visc.f av_vel.f density.f direct_find.f \
-  eos.f external_force.f grid_geom.f hsml.f init_grid.f input.f internal_force.f kernel.f \
-  link_list.f output.f part_timers.f run_config.f single_step.f time_elapsed.f \
-  time_integration.f time_print.f viscosity.f virt_part.f)
+  eos.f external_force.f grid_geom.f guard.f hsml.f init_grid.f input.f internal_force.f \
+  kernel.f link_list.f output.f part_timers.f run_config.f scene_cases.f single_step.f \
+  time_elapsed.f time_integration.f time_print.f viscosity.f virt_part.f vtk.f)
 SPH_INCLUDES := $(wildcard src/*.inc)
 
 PROGRAMS := shock_tube_direct shear_cavity_direct shock_tube_linklist shear_cavity_linklist

@@ -104,6 +104,12 @@ c     the high-density side and n/5 on the other, with the same spacings,
 c     mass and h, so the tube length grows as 1.2*n/400 (the bounding
 c     grid paper's Table 1).  f = n/400 scales the left end -0.6, which
 c     stays the book's single precision -0.6 for f = 1.
+c
+c     With the namelist's refine (our addition) the tube stays the
+c     book's [-0.6, 0.6] and the spacings, the mass and h are divided by
+c     f instead, so that n = 400 is still the book's set-up bit for bit.
+c     A scene_case other than 0 then changes the states or the particles
+c     (tube_case, for the hard cases).
 c-----------------------------------------------------------------------
       implicit none
       include 'param.inc'
@@ -113,16 +119,25 @@ c-----------------------------------------------------------------------
       double precision x(dim,maxn), vx(dim,maxn), mass(maxn),
      &     rho(maxn), p(maxn), u(maxn), hsml(maxn)
       integer i, d, nhigh
-      double precision space_x, f, tend
+      double precision space_x, f, fl, tend
 
       ntotal = run_n
       nhigh = 4*ntotal/5
       f = dble(ntotal)/400.d0
+      fl = f
       space_x = 0.6/80.
+      if (run_refine) then
+        fl = 1.d0
+        space_x = space_x/f
+      endif
 
       do i = 1, ntotal
         mass(i) = 0.75/400.
         hsml(i) = 0.015
+        if (run_refine) then
+          mass(i) = mass(i)/f
+          hsml(i) = hsml(i)/f
+        endif
         itype(i) = 1
         do d = 1, dim
           x(d,i) = 0.
@@ -131,7 +146,7 @@ c-----------------------------------------------------------------------
       enddo
 
       do i = 1, nhigh
-        x(1,i) = -0.6*f + space_x/4.*(i-1)
+        x(1,i) = -0.6*fl + space_x/4.*(i-1)
       enddo
 
       do i = nhigh+1, ntotal
@@ -149,6 +164,9 @@ c-----------------------------------------------------------------------
           p(i) = 0.1795
         endif
       enddo
+
+      if (scene_case.ne.0) call tube_case(x, vx, mass, rho, p, u,
+     &                                    itype, hsml, ntotal)
 
 c     Grid limits for link_list.  The tube's ends are free: the gas
 c     expands into vacuum, whose front moves at no more than
@@ -176,7 +194,9 @@ c     (virtual particles of virt_part) moves at 1e-3 m/s.
 c
 c     n = 40 (the default) is the book's 1 mm cavity bit for bit.  Other
 c     n keep the spacing dx = 2.5e-5: xl = 1e-3*n/40 (the bounding grid
-c     paper's Table 2).
+c     paper's Table 2).  With the namelist's refine (our addition) the
+c     side stays 1e-3 and dx = 1e-3/n, h = dx.  A scene_case other than
+c     0 then changes the particles (cavity_case, for the hard cases).
 c-----------------------------------------------------------------------
       implicit none
       include 'param.inc'
@@ -195,6 +215,7 @@ c-----------------------------------------------------------------------
       mp = run_n
       np = run_n
       xl = 1.e-3*(dble(run_n)/40.d0)
+      if (run_refine) xl = 1.e-3
       yl = xl
       dx = xl/mp
       dy = yl/np
@@ -225,6 +246,9 @@ c     appears for the 1-D builds that compile this routine too.
         itype(i) = 2
         hsml(i) = dx
       enddo
+
+      if (scene_case.ne.0) call cavity_case(x, vx, mass, rho, p, u,
+     &                                      itype, hsml, ntotal)
 
 c     Grid limits for link_list: the closed box [0, xl]**2 with its
 c     walls, widened by 5 % of xl for particles that press into a wall.

@@ -19,3 +19,25 @@
       common /sphrun/ run_dt, run_n, run_steps, run_pstep, run_sstep
       common /sphrun/ run_nml, run_asksteps
       common /sphdir/ run_dir
+!
+! Options of the accuracy study and the hard cases (our additions, all
+! off by default, so that a run without them writes what it always did):
+! run_guard    relative growth of the total energy that stops the run
+!              (0: no energy check; the finite-state check is always on)
+! run_sfrom    first step whose save also writes numbered copies
+! run_refine   .true.: n refines the book's domain instead of growing it
+! run_vtk      .true.: VTK particle files at every save
+! run_series   .true.: numbered copies of the f_*.dat files at saves
+      double precision run_guard
+      integer run_sfrom
+      logical run_refine, run_vtk, run_series
+      common /sphopt/ run_guard, run_sfrom
+      common /sphopt/ run_refine, run_vtk, run_series
+!
+! The current state of the run, for the writers that need it:
+! run_time     time at the end of the step last completed
+! run_istep    number of that step (0 before the first)
+! run_nvirt    number of virtual particles of the last step
+      double precision run_time
+      integer run_istep, run_nvirt
+      common /sphnow/ run_time, run_istep, run_nvirt

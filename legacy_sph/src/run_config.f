@@ -17,6 +17,18 @@ c       print_step  steps between screen prints
 c       save_step   steps between saves of the particle state
 c       output_dir  existing, writable directory for every file
 c
+c     and the options of the accuracy study and the hard cases (our
+c     additions, see legacy_sph/README.md):
+c
+c       refine      .true.: n particles refine the book's domain (tube
+c                   [-0.6, 0.6], cavity side 1e-3) with h, the spacing
+c                   and the default dt scaled, instead of growing it
+c       vtk         .true.: VTK particle files (.vtu and a .pvd series)
+c       series      .true.: numbered copies of the f_*.dat files
+c       series_from first step whose save makes the numbered copies
+c       guard       relative growth of the total energy that stops the
+c                   run (0, the default: no energy check)
+c
 c     Absent keys keep their defaults.  Every problem found here ends
 c     the program with a one-line message and exit status 1.
 c-----------------------------------------------------------------------
@@ -25,8 +37,9 @@ c-----------------------------------------------------------------------
       include 'run.inc'
       character*256 fname, dir
       character*300 msg
-      integer nargs, n, steps, pstep, sstep, nvirt
-      double precision dt, total
+      integer nargs, n, steps, pstep, sstep, nvirt, sfrom
+      double precision dt, total, guard, dtabsent
+      logical refine, vtk, series
 
       if (shearcavity .and. .not. shocktube) then
         run_n = 40
@@ -41,6 +54,14 @@ c-----------------------------------------------------------------------
       run_nml = .false.
       run_asksteps = .true.
       run_dir = 'data'
+      run_guard = 0.d0
+      run_sfrom = 0
+      run_refine = .false.
+      run_vtk = .false.
+      run_series = .false.
+      run_time = 0.d0
+      run_istep = 0
+      run_nvirt = 0
 
       nargs = command_argument_count()
       if (nargs.gt.1) then
@@ -55,13 +76,21 @@ c-----------------------------------------------------------------------
       call get_command_argument(1, fname)
       run_nml = .true.
       n = run_n
-      dt = run_dt
+c     -huge marks an absent dt, whose default then depends on refine.
+      dtabsent = -huge(1.d0)
+      dt = dtabsent
 c     -huge(0) marks "steps absent": the count is then read from stdin.
       steps = -huge(0)
       pstep = run_pstep
       sstep = run_sstep
       dir = ' '
-      call read_run_nml(fname, n, dt, steps, pstep, sstep, dir)
+      refine = .false.
+      vtk = .false.
+      series = .false.
+      sfrom = 0
+      guard = 0.d0
+      call read_run_nml(fname, n, dt, steps, pstep, sstep, dir,
+     &                  refine, vtk, series, sfrom, guard)
 
       if (shocktube) then
         if (n.lt.5 .or. mod(n,5).ne.0) then
@@ -86,9 +115,25 @@ c     -huge(0) marks "steps absent": the count is then read from stdin.
      &    ', over maxn = ', maxn
         call run_fail(msg)
       endif
+c     Without a dt the book's, which refine scales with the spacing:
+c     by 400/n in the tube (the acoustic limit), by (40/n)**2 in the
+c     cavity (the viscous limit dt < h**2/(8 nu) binds there).
+      if (dt.eq.dtabsent) then
+        dt = run_dt
+        if (refine .and. shocktube) then
+          dt = run_dt*(400.d0/dble(n))
+        else if (refine) then
+          dt = run_dt*(40.d0/dble(n))**2
+        endif
+      endif
       if (.not.(dt.gt.0.d0)) then
         call run_fail('dt must be positive')
       endif
+      if (.not.(guard.ge.0.d0)) then
+        call run_fail('guard must not be negative')
+      endif
+      if (sfrom.lt.0) call run_fail('series_from must not be '//
+     &                              'negative')
       if (steps.ne.-huge(0)) then
         if (steps.lt.0) call run_fail('steps must not be negative')
         run_steps = steps
@@ -100,6 +145,11 @@ c     -huge(0) marks "steps absent": the count is then read from stdin.
       run_dt = dt
       run_pstep = pstep
       run_sstep = sstep
+      run_refine = refine
+      run_vtk = vtk
+      run_series = series
+      run_sfrom = sfrom
+      run_guard = guard
       if (dir.eq.' ') then
         call run_dir_make(run_dir)
       else
@@ -109,7 +159,8 @@ c     -huge(0) marks "steps absent": the count is then read from stdin.
       end
 
 c-----------------------------------------------------------------------
-      subroutine read_run_nml(fname, n, dt, steps, pstep, sstep, dir)
+      subroutine read_run_nml(fname, n, dt, steps, pstep, sstep, dir,
+     &           refine, vtk, series, series_from, guard)
 c-----------------------------------------------------------------------
 c     Read the &run group of file fname.  The variables carry the
 c     defaults in and the values out.  This routine does not include
@@ -118,12 +169,14 @@ c     PARAMETER names there.
 c-----------------------------------------------------------------------
       implicit none
       character*(*) fname, dir
-      integer n, steps, pstep, sstep
-      double precision dt
+      integer n, steps, pstep, sstep, series_from
+      double precision dt, guard
+      logical refine, vtk, series
       integer print_step, save_step, ios, unit
       character*256 output_dir
       character*200 iom
-      namelist /run/ n, dt, steps, print_step, save_step, output_dir
+      namelist /run/ n, dt, steps, print_step, save_step, output_dir,
+     &     refine, vtk, series, series_from, guard
 
       print_step = pstep
       save_step = sstep
@@ -141,7 +194,8 @@ c-----------------------------------------------------------------------
       else if (ios.gt.0) then
         call run_fail('namelist file '//trim(fname)//
      &    ': unknown key or bad value: '//trim(iom)//
-     &    ' (keys: n, dt, steps, print_step, save_step, output_dir)')
+     &    ' (keys: n, dt, steps, print_step, save_step, output_dir,'//
+     &    ' refine, vtk, series, series_from, guard)')
       endif
       close(unit)
       pstep = print_step

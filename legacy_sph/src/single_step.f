@@ -69,6 +69,7 @@ c     Positions of the virtual particles:
      &       rho, u, p, itype)
         call part_stop(t_virtual)
       endif
+      run_nvirt = nvirt
 
 c     Interaction parameters, the pairs and the kernel values:
 

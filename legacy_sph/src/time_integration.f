@@ -27,7 +27,9 @@ c     The step counter, the clock and the rates du, drho, dvx survive
 c     between calls (SAVE, zero at load), so that a second call goes on
 c     where the first stopped: the numbering, the time and the predictor
 c     continue, as the original did on compilers with static locals.
-c     The print and save cadence is the run's (run.inc).
+c     The print and save cadence is the run's (run.inc).  After every
+c     step the stability guard (guard.f, our addition) checks the new
+c     state, before a save can write it; it only reads the state.
 c-----------------------------------------------------------------------
       implicit none
       include 'param.inc'
@@ -58,6 +60,9 @@ c-----------------------------------------------------------------------
           av(d, i) = 0.
         enddo
       enddo
+
+c     The stability guard (our addition) keeps the initial energy.
+      if (nstart.eq.0) call guard_start(ntotal, vx, mass, u)
 
       do itimestep = nstart+1, nstart+maxtimestep
 
@@ -144,6 +149,11 @@ c       Definition of variables out of the function vector:
         endif
 
         time = time + dt
+        run_istep = itimestep
+        run_time = time
+
+c       The new state is checked before anything can write it.
+        call guard_check(itimestep, ntotal, x, vx, mass, rho, p, u)
 
         if (mod(itimestep,run_sstep).eq.0) then
           call output(x, vx, mass, rho, p, u, c, itype, hsml, ntotal)

@@ -24,7 +24,8 @@ c     bottom y = 0, then the left x = 0 and right x = xl walls, each one
 c     row spaced dx/2, the corners owned by the lid and the bottom row:
 c     2*(2n+1) + 2*(2n-1) = 8n particles.  Their mass is rho*dx**2 like
 c     a real particle's although they are spaced dx/2 (kept from the
-c     original, see legacy_sph/README.md).
+c     original, see legacy_sph/README.md).  With refine the side stays
+c     1e-3 (shear_cavity).
 c-----------------------------------------------------------------------
       implicit none
       include 'param.inc'
@@ -72,6 +73,7 @@ c       index 2 appears for the 1-D builds that compile this too.
         nvirt = 0
         mp = run_n
         xl = 1.0e-3*(dble(run_n)/40.d0)
+        if (run_refine) xl = 1.0e-3
         dx = xl/mp
         v_inf = 1.e-3
 

@@ -116,6 +116,15 @@
 ! the single precision value 3.1415927410125732
       double precision pi
       parameter (pi = 3.14159265358979323846)
+! scene_case : the initial state the scene generator makes (our
+! addition, for the hard cases; see legacy_sph/README.md)
+!   0 : the book's (Sod shock tube, shear cavity)
+!   1 : strong shock tube, pressure ratio 1e4 (tube only)
+!   2 : Toro's "123" double rarefaction (tube only)
+!   3 : the book's, with some particles doubled in place
+!   4 : the book's, with some particles far outside the domain
+      integer scene_case
+      parameter (scene_case = 0)
 ! Scene switches: exactly one of them is .true.
       logical shocktube
       parameter (shocktube = .false.)
