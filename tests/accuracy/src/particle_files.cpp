@@ -1,0 +1,114 @@
+#include "particle_files.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace accuracy {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& file, int line, const std::string& what) {
+  std::ostringstream s;
+  s << file;
+  if (line > 0) s << ":" << line;
+  s << ": " << what;
+  throw std::runtime_error(s.str());
+}
+
+// Splits a record into numbers. The index field can be an overflowed "******" (FORMAT I6 beyond
+// 999,999 particles); it is the first token and is never used, so only its presence counts.
+std::vector<double> numbers(const std::string& text, const std::string& file, int line) {
+  std::istringstream in(text);
+  std::vector<double> out;
+  std::string token;
+  bool first = true;
+  while (in >> token) {
+    if (first) {
+      first = false;
+      out.push_back(0.0);
+      continue;
+    }
+    char* end = nullptr;
+    const double value = std::strtod(token.c_str(), &end);
+    if (end == token.c_str() || *end != '\0') fail(file, line, "not a number: '" + token + "'");
+    out.push_back(value);
+  }
+  return out;
+}
+
+std::ifstream open(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) fail(file, 0, "cannot open");
+  return in;
+}
+
+}  // namespace
+
+Particles read_particles(const std::string& xv_file, const std::string& state_file,
+                         const std::string& other_file) {
+  Particles out;
+  std::ifstream xv = open(xv_file);
+  std::string text;
+  long count = -1;
+  if (!std::getline(xv, text) || !(std::istringstream(text) >> count) || count < 0) {
+    fail(xv_file, 1, "no particle count on the first line");
+  }
+  out.mass.reserve(count);
+  for (long i = 0; i < count; ++i) {
+    const int line = static_cast<int>(i) + 2;
+    if (!std::getline(xv, text)) fail(xv_file, line, "file ends before particle " + std::to_string(i + 1));
+    const std::vector<double> rec = numbers(text, xv_file, line);
+    const int dim = static_cast<int>(rec.size() - 1) / 2;
+    if (rec.size() < 3 || rec.size() % 2 == 0 || dim > 3) fail(xv_file, line, "not index, x, v");
+    if (out.dim == 0) out.dim = dim;
+    if (dim != out.dim) fail(xv_file, line, "a different dimension from the first record");
+    for (int d = 0; d < dim; ++d) {
+      out.x.push_back(rec[1 + d]);
+      out.v.push_back(rec[1 + dim + d]);
+    }
+    out.mass.push_back(0.0);
+  }
+  std::ifstream st = open(state_file);
+  for (long i = 0; i < count; ++i) {
+    const int line = static_cast<int>(i) + 1;
+    if (!std::getline(st, text)) fail(state_file, line, "file ends before particle " + std::to_string(i + 1));
+    const std::vector<double> rec = numbers(text, state_file, line);
+    if (rec.size() != 5) fail(state_file, line, "not index, mass, density, pressure, energy");
+    out.mass[i] = rec[1];
+    out.rho.push_back(rec[2]);
+    out.p.push_back(rec[3]);
+    out.u.push_back(rec[4]);
+  }
+  if (!other_file.empty()) {
+    std::ifstream ot = open(other_file);
+    for (long i = 0; i < count; ++i) {
+      const int line = static_cast<int>(i) + 1;
+      if (!std::getline(ot, text)) fail(other_file, line, "file ends early");
+      const std::vector<double> rec = numbers(text, other_file, line);
+      if (rec.size() != 3) fail(other_file, line, "not index, type, h");
+      out.type.push_back(static_cast<int>(rec[1]));
+      out.h.push_back(rec[2]);
+    }
+  }
+  return out;
+}
+
+std::string companion_file(const std::string& xv_file, const std::string& what) {
+  const std::size_t slash = xv_file.find_last_of('/');
+  const std::size_t base = slash == std::string::npos ? 0 : slash + 1;
+  std::string name = xv_file.substr(base);
+  const std::size_t at = name.rfind("f_xv");
+  if (at != std::string::npos) {
+    name.replace(at, 4, what);
+  } else if (name.compare(0, 2, "xv") == 0) {
+    // xv_vp.dat -> state_vp.dat: "what" is the f_ name, so drop its "f_".
+    name.replace(0, 2, what.compare(0, 2, "f_") == 0 ? what.substr(2) : what);
+  } else {
+    throw std::runtime_error(xv_file + ": not an f_xv or xv file name");
+  }
+  return xv_file.substr(0, base) + name;
+}
+
+}  // namespace accuracy
