@@ -18,27 +18,30 @@ namespace {
 
 using Strides = std::array<std::int64_t, 3>;
 
-// Calls f(cell) for every outer cell that contains the particle with inner cell `base` and the
-// reach `sp` (cells below and above its own, per axis), in increasing order. The reach is copied
-// into locals first: the bytes may alias whatever f stores, which would reload them every step.
-template <int Dim, class F>
-inline void for_each_outer(std::int64_t base, const std::uint8_t* sp, const Strides& stride,
-                           F&& f) {
-  const std::int64_t below0 = sp[0], above0 = sp[1];
+// Registers particle `id`, with inner cell `base` and the reach `sp` (cells below and above its
+// own, per axis), in every outer cell that contains it: appends it at the cursor of each of those
+// cells. The cells form runs along axis 0, one per row; the reach is copied into locals first,
+// since the bytes may alias the stores.
+template <int Dim>
+inline void register_particle(std::int32_t id, std::int64_t base, const std::uint8_t* sp,
+                              const Strides& stride, std::int64_t* cursor, std::int32_t* outer) {
+  const std::int64_t below0 = sp[0], len = below0 + sp[1] + 1;
+  const auto run = [&](std::int64_t row) {
+    std::int64_t* cur = cursor + (row - below0);
+    for (std::int64_t k = 0; k < len; ++k) outer[cur[k]++] = id;
+  };
   if constexpr (Dim == 1) {
-    for (std::int64_t c = base - below0; c <= base + above0; ++c) f(c);
+    run(base);
   } else {
     const std::int64_t s1 = stride[1];
-    const std::int64_t first1 = base - sp[2] * s1, last1 = base + sp[3] * s1;
+    const std::int64_t first1 = base - sp[2] * s1, rows1 = sp[2] + sp[3] + 1;
     if constexpr (Dim == 2) {
-      for (std::int64_t row = first1; row <= last1; row += s1)
-        for (std::int64_t c = row - below0; c <= row + above0; ++c) f(c);
+      for (std::int64_t r = 0; r < rows1; ++r) run(first1 + r * s1);
     } else {
       const std::int64_t s2 = stride[2];
-      const std::int64_t first2 = -sp[4] * s2, last2 = sp[5] * s2;
-      for (std::int64_t plane = first2; plane <= last2; plane += s2)
-        for (std::int64_t row = first1 + plane; row <= last1 + plane; row += s1)
-          for (std::int64_t c = row - below0; c <= row + above0; ++c) f(c);
+      const std::int64_t first2 = first1 - sp[4] * s2, planes = sp[4] + sp[5] + 1;
+      for (std::int64_t q = 0; q < planes; ++q)
+        for (std::int64_t r = 0; r < rows1; ++r) run(first2 + q * s2 + r * s1);
     }
   }
 }
@@ -250,9 +253,8 @@ bool build_grid(const double* x, std::int64_t n, const GridLayout& layout, std::
         const std::int64_t own = inner[j];
         // The own cell's cursor is read before the loop: cells before it are other cells.
         pos[j] = cursor[own];
-        const std::int32_t id = static_cast<std::int32_t>(j);
-        for_each_outer<Dim>(own, span + j * 2 * Dim, stride,
-                            [&](std::int64_t c) { outer[cursor[c]++] = id; });
+        register_particle<Dim>(static_cast<std::int32_t>(j), own, span + j * 2 * Dim, stride,
+                               cursor, outer);
       }
     }
   }

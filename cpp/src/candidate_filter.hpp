@@ -20,14 +20,21 @@ namespace bgrid::detail {
 
 /// Pairs per batch: accepted candidates are gathered, then their kernels are evaluated together.
 constexpr int kBatch = 256;
-/// Room after the batch for the full-width stores of the vector filters.
+/// Room after the batch for the full-width stores of the vector filters and kernel groups.
 constexpr int kBatchSlack = 8;
+constexpr int kBatchRoom = kBatch + kBatchSlack;
 
-/// Accepted pairs (0-based i, j) in canonical order.
+/// Accepted pairs in canonical order: 1-based i and j, as the pair list holds them, and what the
+/// filter computed for them (dx = x_i - x_j, r2 and, for variable h, hbar), so that the kernels
+/// need not gather the coordinates again.
+template <int Dim>
 struct Batch {
   int m = 0;
-  alignas(64) std::int32_t i[kBatch + kBatchSlack];
-  alignas(64) std::int32_t j[kBatch + kBatchSlack];
+  alignas(64) std::int32_t i[kBatchRoom];
+  alignas(64) std::int32_t j[kBatchRoom];
+  alignas(64) double dx[Dim][kBatchRoom];
+  alignas(64) double r2[kBatchRoom];
+  alignas(64) double hbar[kBatchRoom];
 };
 
 /// What the filter needs to know about the particles.
@@ -59,22 +66,27 @@ inline double squared_distance(const double* xi, const double* xj, double* dx) {
 /// so the loop has no unpredictable branch. Without kStore only b.m counts (a counting pass).
 template <int Dim, bool kUniform, bool kStore = true>
 inline void filter_generic(const FilterInput& in, std::int32_t i, const double* xi, double hi,
-                           std::int64_t p, std::int64_t stop, Batch& b) {
+                           std::int64_t p, std::int64_t stop, Batch<Dim>& b) {
   int m = b.m;
   for (; p < stop; ++p) {
     const std::int32_t j = in.outer[p];
     double dx[Dim];
     const double r2 = squared_distance<Dim>(xi, in.x + static_cast<std::int64_t>(j) * Dim, dx);
     bool ok;
+    double hbar = 0.0;
     if constexpr (kUniform) {
       (void)hi;
       ok = r2 < in.threshold;
     } else {
-      ok = std::sqrt(r2) < in.scale * ((hi + in.h[j]) * 0.5);
+      hbar = (hi + in.h[j]) * 0.5;
+      ok = std::sqrt(r2) < in.scale * hbar;
     }
     if constexpr (kStore) {
-      b.i[m] = i;
-      b.j[m] = j;
+      b.i[m] = i + 1;
+      b.j[m] = j + 1;
+      for (int d = 0; d < Dim; ++d) b.dx[d][m] = dx[d];
+      b.r2[m] = r2;
+      if constexpr (!kUniform) b.hbar[m] = hbar;
     }
     m += ok ? 1 : 0;
   }
@@ -86,7 +98,8 @@ inline void filter_generic(const FilterInput& in, std::int32_t i, const double* 
 /// Four candidates at a time: gathers, the test, and a compress through a shuffle table.
 template <int Dim, bool kUniform, bool kStore = true>
 BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i, const double* xi,
-                                          double hi, std::int64_t p, std::int64_t stop, Batch& b) {
+                                          double hi, std::int64_t p, std::int64_t stop,
+                                          Batch<Dim>& b) {
   // Byte shuffles that move the selected 32-bit lanes of a 4-lane mask to the front.
   alignas(16) static const std::int8_t kCompress[16][16] = {
       {-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1},
@@ -110,7 +123,16 @@ BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i,
   const __m256d threshold = _mm256_set1_pd(in.threshold);
   const __m256d vhi = _mm256_set1_pd(hi), half = _mm256_set1_pd(0.5);
   const __m256d scale = _mm256_set1_pd(in.scale);
-  const __m128i vi = _mm_set1_epi32(i);
+  // Permutations of 32-bit lanes that move the selected 64-bit lanes of a 4-lane mask to the
+  // front (for dx, r2 and hbar).
+  alignas(32) static const std::int32_t kCompress64[16][8] = {
+      {0, 1, 0, 1, 0, 1, 0, 1}, {0, 1, 0, 1, 0, 1, 0, 1}, {2, 3, 0, 1, 0, 1, 0, 1},
+      {0, 1, 2, 3, 0, 1, 0, 1}, {4, 5, 0, 1, 0, 1, 0, 1}, {0, 1, 4, 5, 0, 1, 0, 1},
+      {2, 3, 4, 5, 0, 1, 0, 1}, {0, 1, 2, 3, 4, 5, 0, 1}, {6, 7, 0, 1, 0, 1, 0, 1},
+      {0, 1, 6, 7, 0, 1, 0, 1}, {2, 3, 6, 7, 0, 1, 0, 1}, {0, 1, 2, 3, 6, 7, 0, 1},
+      {4, 5, 6, 7, 0, 1, 0, 1}, {0, 1, 4, 5, 6, 7, 0, 1}, {2, 3, 4, 5, 6, 7, 0, 1},
+      {0, 1, 2, 3, 4, 5, 6, 7}};
+  const __m128i vi = _mm_set1_epi32(i + 1), one = _mm_set1_epi32(1);
   int m = b.m;
   // Full vectors, then one masked vector for the last 1..3 candidates. The lanes that are off
   // take x_i itself, so that they compute dx = 0: x_i - 0 could overflow when squared (under
@@ -126,32 +148,34 @@ BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i,
     if constexpr (Dim == 2) idx = _mm256_add_epi64(idx, idx);
     if constexpr (Dim == 3) idx = _mm256_add_epi64(idx, _mm256_add_epi64(idx, idx));
     const __m256d zero = _mm256_setzero_pd();
-    const __m256d d0 = _mm256_sub_pd(vxi[0], _mm256_mask_i64gather_pd(vxi[0], in.x, idx, live, 8));
-    __m256d r2 = _mm256_mul_pd(d0, d0);
-    if constexpr (Dim >= 2) {
-      const __m256d d1 =
-          _mm256_sub_pd(vxi[1], _mm256_mask_i64gather_pd(vxi[1], in.x + 1, idx, live, 8));
-      r2 = _mm256_add_pd(r2, _mm256_mul_pd(d1, d1));
-    }
-    if constexpr (Dim >= 3) {
-      const __m256d d2 =
-          _mm256_sub_pd(vxi[2], _mm256_mask_i64gather_pd(vxi[2], in.x + 2, idx, live, 8));
-      r2 = _mm256_add_pd(r2, _mm256_mul_pd(d2, d2));
-    }
-    __m256d ok;
+    __m256d d[Dim];
+    for (int a = 0; a < Dim; ++a)
+      d[a] = _mm256_sub_pd(vxi[a], _mm256_mask_i64gather_pd(vxi[a], in.x + a, idx, live, 8));
+    __m256d r2 = _mm256_mul_pd(d[0], d[0]);
+    for (int a = 1; a < Dim; ++a) r2 = _mm256_add_pd(r2, _mm256_mul_pd(d[a], d[a]));
+    __m256d ok, hbar = zero;
     if constexpr (kUniform) {
       ok = _mm256_cmp_pd(r2, threshold, _CMP_LT_OQ);
     } else {
       const __m256d hj = _mm256_mask_i32gather_pd(zero, in.h, j, live, 8);
-      const __m256d radius = _mm256_mul_pd(scale, _mm256_mul_pd(_mm256_add_pd(vhi, hj), half));
-      ok = _mm256_cmp_pd(_mm256_sqrt_pd(r2), radius, _CMP_LT_OQ);
+      hbar = _mm256_mul_pd(_mm256_add_pd(vhi, hj), half);
+      ok = _mm256_cmp_pd(_mm256_sqrt_pd(r2), _mm256_mul_pd(scale, hbar), _CMP_LT_OQ);
     }
     const int mask = _mm256_movemask_pd(_mm256_and_pd(ok, live));
     if constexpr (kStore) {
-      const __m128i packed =
-          _mm_shuffle_epi8(j, _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress[mask])));
+      const __m128i packed = _mm_shuffle_epi8(
+          _mm_add_epi32(j, one), _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress[mask])));
       _mm_storeu_si128(reinterpret_cast<__m128i*>(b.j + m), packed);
       _mm_storeu_si128(reinterpret_cast<__m128i*>(b.i + m), vi);
+      const __m256i perm = _mm256_load_si256(reinterpret_cast<const __m256i*>(kCompress64[mask]));
+      for (int a = 0; a < Dim; ++a)
+        _mm256_storeu_ps(reinterpret_cast<float*>(b.dx[a] + m),
+                         _mm256_permutevar8x32_ps(_mm256_castpd_ps(d[a]), perm));
+      _mm256_storeu_ps(reinterpret_cast<float*>(b.r2 + m),
+                       _mm256_permutevar8x32_ps(_mm256_castpd_ps(r2), perm));
+      if constexpr (!kUniform)
+        _mm256_storeu_ps(reinterpret_cast<float*>(b.hbar + m),
+                         _mm256_permutevar8x32_ps(_mm256_castpd_ps(hbar), perm));
     }
     m += __builtin_popcount(static_cast<unsigned>(mask));
   }
@@ -162,13 +186,13 @@ BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i,
 template <int Dim, bool kUniform, bool kStore = true>
 BGRID_TARGET_AVX512 inline void filter_avx512(const FilterInput& in, std::int32_t i,
                                               const double* xi, double hi, std::int64_t p,
-                                              std::int64_t stop, Batch& b) {
+                                              std::int64_t stop, Batch<Dim>& b) {
   __m512d vxi[Dim];
   for (int d = 0; d < Dim; ++d) vxi[d] = _mm512_set1_pd(xi[d]);
   const __m512d threshold = _mm512_set1_pd(in.threshold);
   const __m512d vhi = _mm512_set1_pd(hi), half = _mm512_set1_pd(0.5);
   const __m512d scale = _mm512_set1_pd(in.scale);
-  const __m256i vi = _mm256_set1_epi32(i);
+  const __m256i vi = _mm256_set1_epi32(i + 1), one = _mm256_set1_epi32(1);
   // The masked forms with a defined source: the plain ones leave GCC 12 warning about the
   // undefined source register in its own headers.
   const __mmask8 all = 0xFF;
@@ -184,29 +208,31 @@ BGRID_TARGET_AVX512 inline void filter_avx512(const FilterInput& in, std::int32_
     __m512i idx = _mm512_maskz_cvtepi32_epi64(all, j);
     if constexpr (Dim == 2) idx = _mm512_add_epi64(idx, idx);
     if constexpr (Dim == 3) idx = _mm512_add_epi64(idx, _mm512_add_epi64(idx, idx));
-    const __m512d d0 = _mm512_sub_pd(vxi[0], _mm512_mask_i64gather_pd(vxi[0], live, idx, in.x, 8));
-    __m512d r2 = _mm512_mul_pd(d0, d0);
-    if constexpr (Dim >= 2) {
-      const __m512d d1 =
-          _mm512_sub_pd(vxi[1], _mm512_mask_i64gather_pd(vxi[1], live, idx, in.x + 1, 8));
-      r2 = _mm512_add_pd(r2, _mm512_mul_pd(d1, d1));
-    }
-    if constexpr (Dim >= 3) {
-      const __m512d d2 =
-          _mm512_sub_pd(vxi[2], _mm512_mask_i64gather_pd(vxi[2], live, idx, in.x + 2, 8));
-      r2 = _mm512_add_pd(r2, _mm512_mul_pd(d2, d2));
-    }
+    __m512d d[Dim];
+    for (int a = 0; a < Dim; ++a)
+      d[a] = _mm512_sub_pd(vxi[a], _mm512_mask_i64gather_pd(vxi[a], live, idx, in.x + a, 8));
+    __m512d r2 = _mm512_mul_pd(d[0], d[0]);
+    for (int a = 1; a < Dim; ++a) r2 = _mm512_add_pd(r2, _mm512_mul_pd(d[a], d[a]));
     __mmask8 ok;
+    __m512d hbar = zero;
     if constexpr (kUniform) {
       ok = _mm512_mask_cmp_pd_mask(live, r2, threshold, _CMP_LT_OQ);
     } else {
       const __m512d hj = _mm512_mask_i32gather_pd(zero, live, j, in.h, 8);
-      const __m512d radius = _mm512_mul_pd(scale, _mm512_mul_pd(_mm512_add_pd(vhi, hj), half));
-      ok = _mm512_mask_cmp_pd_mask(live, _mm512_maskz_sqrt_pd(all, r2), radius, _CMP_LT_OQ);
+      hbar = _mm512_mul_pd(_mm512_add_pd(vhi, hj), half);
+      ok = _mm512_mask_cmp_pd_mask(live, _mm512_maskz_sqrt_pd(all, r2), _mm512_mul_pd(scale, hbar),
+                                   _CMP_LT_OQ);
     }
     if constexpr (kStore) {
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.j + m), _mm256_maskz_compress_epi32(ok, j));
+      // Compress into a register and store the whole vector: a compressing store to memory is
+      // much slower on Intel cores.
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.j + m),
+                          _mm256_maskz_compress_epi32(ok, _mm256_add_epi32(j, one)));
       _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.i + m), vi);
+      for (int a = 0; a < Dim; ++a)
+        _mm512_storeu_pd(b.dx[a] + m, _mm512_maskz_compress_pd(ok, d[a]));
+      _mm512_storeu_pd(b.r2 + m, _mm512_maskz_compress_pd(ok, r2));
+      if constexpr (!kUniform) _mm512_storeu_pd(b.hbar + m, _mm512_maskz_compress_pd(ok, hbar));
     }
     m += __builtin_popcount(static_cast<unsigned>(ok));
   }
@@ -218,7 +244,7 @@ BGRID_TARGET_AVX512 inline void filter_avx512(const FilterInput& in, std::int32_
 /// The filter of instruction set I (kStore false: count only).
 template <Isa I, int Dim, bool kUniform, bool kStore = true>
 inline void filter_candidates(const FilterInput& in, std::int32_t i, const double* xi, double hi,
-                              std::int64_t p, std::int64_t stop, Batch& b) {
+                              std::int64_t p, std::int64_t stop, Batch<Dim>& b) {
 #if BGRID_X86_SIMD
   if constexpr (I == Isa::kAvx512) {
     filter_avx512<Dim, kUniform, kStore>(in, i, xi, hi, p, stop, b);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "bgrid/kernel.hpp"
 #include "candidate_filter.hpp"
@@ -33,11 +34,11 @@ struct SearchOutput {
   double* dwdx = nullptr;
 };
 
-/// Runs the filter of instruction set I over particles [i0, i1) and calls sink(batch) whenever
-/// the batch is full, and once at the end.
+/// Runs the filter of instruction set I over particles [i0, i1) and calls sink.flush<I>(batch)
+/// whenever the batch is full, and once at the end.
 template <Isa I, int Dim, bool kUniform, class Sink>
 inline void scan_body(const SearchInput& in, std::int64_t i0, std::int64_t i1, Sink& sink) {
-  Batch b;
+  Batch<Dim> b;
   const double* x = in.filter.x;
   for (std::int64_t i = i0; i < i1; ++i) {
     double xi[Dim];
@@ -53,19 +54,19 @@ inline void scan_body(const SearchInput& in, std::int64_t i0, std::int64_t i1, S
       p = stop;
       if (b.m == kBatch) {
         accepted += b.m;
-        sink(b);
+        sink.template flush<I>(b);
         b.m = 0;
       }
     }
     sink.row(i, accepted + b.m);
   }
-  if (b.m > 0) sink(b);
+  if (b.m > 0) sink.template flush<I>(b);
 }
 
 /// The number of pairs of particles [i0, i1), nothing written.
 template <Isa I, int Dim, bool kUniform>
 inline std::int64_t count_body(const SearchInput& in, std::int64_t i0, std::int64_t i1) {
-  Batch b;
+  Batch<Dim> b;
   std::int64_t total = 0;
   const double* x = in.filter.x;
   for (std::int64_t i = i0; i < i1; ++i) {
@@ -139,7 +140,7 @@ std::int64_t count_pairs(Isa isa, const SearchInput& in, std::int64_t i0, std::i
 }
 
 /**
- * A sink takes the batches (operator()) and, after each particle i, the number of its pairs
+ * A sink takes the batches (flush<I>()) and, after each particle i, the number of its pairs
  * (row()); counting a row at once, rather than once per pair, avoids a chain of increments of
  * one counter.
  *
@@ -161,7 +162,8 @@ struct WriteSink {
             bool streaming)
       : in(input), out(output), countiac(counts), k(k0), stream(streaming) {}
 
-  inline void operator()(const Batch& b) {
+  template <Isa I>
+  inline void flush(Batch<Dim>& b) {
     const std::int64_t room = std::max<std::int64_t>(0, out.capacity - k);
     const int mw = static_cast<int>(std::min<std::int64_t>(b.m, room));
     if constexpr (kUniform && kKernel) {
@@ -174,30 +176,21 @@ struct WriteSink {
       }
     }
     if (stream) {
-      alignas(64) int pi[kBatch], pj[kBatch];
-      for (int e = 0; e < mw; ++e) {
-        pi[e] = b.i[e] + 1;
-        pj[e] = b.j[e] + 1;
-      }
-      stream_copy(out.pair_i + k, pi, mw);
-      stream_copy(out.pair_j + k, pj, mw);
+      stream_copy(out.pair_i + k, b.i, mw);
+      stream_copy(out.pair_j + k, b.j, mw);
       if constexpr (kKernel) {
-        alignas(64) double w[kBatch], dwdx[Dim * kBatch];
-        evaluate(b, mw, w, dwdx);
+        alignas(64) double w[kBatchRoom], dwdx[Dim * kBatchRoom];
+        evaluate<I>(b, mw, w, dwdx, true);
         stream_copy(out.w + k, w, mw);
         stream_copy(out.dwdx + k * Dim, dwdx, mw * Dim);
       }
     } else {
-      int* pi = out.pair_i + k;
-      int* pj = out.pair_j + k;
-      for (int e = 0; e < mw; ++e) {
-        pi[e] = b.i[e] + 1;
-        pj[e] = b.j[e] + 1;
-      }
-      if constexpr (kKernel) evaluate(b, mw, out.w + k, out.dwdx + k * Dim);
+      std::memcpy(out.pair_i + k, b.i, sizeof(int) * mw);
+      std::memcpy(out.pair_j + k, b.j, sizeof(int) * mw);
+      if constexpr (kKernel) evaluate<I>(b, mw, out.w + k, out.dwdx + k * Dim, false);
     }
     if (countiac != nullptr) {
-      for (int e = 0; e < b.m; ++e) ++countiac[b.j[e]];
+      for (int e = 0; e < b.m; ++e) ++countiac[b.j[e] - 1];
     }
     k += b.m;
   }
@@ -210,22 +203,37 @@ struct WriteSink {
     if (stream) stream_fence();
   }
 
-  // The kernels of the first mw pairs of the batch. dx and r2 are recomputed with the same
-  // operations as in the filter, which is cheaper than storing them for every candidate; the
-  // gather comes first, so that the arithmetic runs on plain arrays.
-  inline void evaluate(const Batch& b, int mw, double* w, double* dwdx) const {
-    alignas(64) double dx[Dim][kBatch];
-    alignas(64) double r2[kBatch];
-    alignas(64) double hbar[kBatch];
-    const double* x = in.filter.x;
-    for (int e = 0; e < mw; ++e) {
-      const std::int64_t i = b.i[e], j = b.j[e];
-      double d[Dim];
-      r2[e] = squared_distance<Dim>(x + i * Dim, x + j * Dim, d);
-      for (int a = 0; a < Dim; ++a) dx[a][e] = d[a];
-      if constexpr (!kUniform) hbar[e] = (in.filter.h[i] + in.filter.h[j]) * 0.5;
+  // The kernels of the first mw pairs of the batch, in groups of kLanes (see kernel_batch.hpp).
+  // Lanes past mw repeat the last pair, so that they
+  // perform only operations a real pair performs (made-up values could raise a floating-point
+  // exception of their own, e.g. q = 1/h overflowing q*q for a tiny h). With `room`, w and dwdx
+  // have space for whole groups; otherwise the last group goes through a local buffer.
+  template <Isa I>
+  inline void evaluate(Batch<Dim>& b, int mw, double* w, double* dwdx, bool room) const {
+    constexpr int L = kLanes;
+    static_assert(kBatchRoom % L == 0);
+    if (mw <= 0) return;
+    const int groups = (mw + L - 1) / L;
+    for (int e = mw; e < groups * L; ++e) {
+      for (int d = 0; d < Dim; ++d) b.dx[d][e] = b.dx[d][mw - 1];
+      b.r2[e] = b.r2[mw - 1];
+      if constexpr (!kUniform) b.hbar[e] = b.hbar[mw - 1];
     }
-    kernel_batch<Dim, Kind, kUniform, kBatch>(mw, dx, r2, hbar, uniform_factors, w, dwdx);
+    const VecFactors<Dim, Kind, L> fu(uniform_factors);
+    const int full = room ? groups : mw / L;
+    const double* dx[Dim];
+    int e = 0;
+    for (; e < full * L; e += L) {
+      for (int d = 0; d < Dim; ++d) dx[d] = b.dx[d] + e;
+      kernel_group<Dim, Kind, kUniform, L>(dx, b.r2 + e, b.hbar + e, fu, w + e, dwdx + e * Dim);
+    }
+    if (e < mw) {
+      alignas(64) double wl[L], gl[Dim * L];
+      for (int d = 0; d < Dim; ++d) dx[d] = b.dx[d] + e;
+      kernel_group<Dim, Kind, kUniform, L>(dx, b.r2 + e, b.hbar + e, fu, wl, gl);
+      std::memcpy(w + e, wl, sizeof(double) * (mw - e));
+      std::memcpy(dwdx + e * Dim, gl, sizeof(double) * (mw - e) * Dim);
+    }
   }
 };
 
