@@ -18,3 +18,159 @@ add_executable(accuracy_unit_tests
   unit/riemann_test.cpp unit/cavity_reference_test.cpp unit/particle_files_test.cpp)
 target_link_libraries(accuracy_unit_tests PRIVATE accuracy_core GTest::gtest_main bgrid_warnings)
 gtest_discover_tests(accuracy_unit_tests TEST_PREFIX accuracy. DISCOVERY_TIMEOUT 60)
+
+# ---- The drivers of the study and the hard cases ------------------------------------------------
+# The three searches compile the same sources against the same param.inc: direct_find (nnps = 1),
+# link_list (nnps = 2) and bgrid's drop-in. shock_tube_fine has room for N = 400 k up to k = 256
+# (run with the namelist's refine); the kernel and artificial-heat variants go with bgrid.
+legacy_sph_add_program(accuracy_tube_direct SCENE shock_tube_fine NNPS 1)
+legacy_sph_add_program(accuracy_tube_linklist SCENE shock_tube_fine NNPS 2)
+legacy_sph_bgrid_program(accuracy_tube_bgrid SCENE shock_tube_fine NNPS 1)
+legacy_sph_bgrid_program(accuracy_tube_bgrid_quintic SCENE shock_tube_fine NNPS 1 PARAMS skf=3)
+legacy_sph_bgrid_program(accuracy_tube_bgrid_heat SCENE shock_tube_fine NNPS 1
+  PARAMS heat_artificial=.true.)
+legacy_sph_add_program(accuracy_cavity_direct SCENE shear_cavity NNPS 1)
+legacy_sph_add_program(accuracy_cavity_linklist SCENE shear_cavity NNPS 2)
+legacy_sph_bgrid_program(accuracy_cavity_bgrid SCENE shear_cavity NNPS 1)
+add_executable(accuracy_check_run tools/check_run_main.cpp)
+target_link_libraries(accuracy_check_run PRIVATE accuracy_core bgrid_warnings)
+
+# The hard cases: each scene switches on only what it needs (see its param.inc).
+foreach(scene strong_shock double_rarefaction coincident_tube coincident_cavity far_tube
+        far_cavity)
+  legacy_sph_bgrid_program(hard_${scene}_bgrid SCENE ${scene} NNPS 1)
+endforeach()
+legacy_sph_add_program(hard_coincident_tube_direct SCENE coincident_tube NNPS 1)
+legacy_sph_add_program(hard_coincident_cavity_direct SCENE coincident_cavity NNPS 1)
+legacy_sph_add_program(hard_far_tube_direct SCENE far_tube NNPS 1)
+
+# ---- Tests -------------------------------------------------------------------------------------
+# Every run is a test of its own (run.sh) that sets up a fixture; the checks read its files.
+set(hard_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(run_sh ${CMAKE_CURRENT_SOURCE_DIR}/hard/run.sh)
+set(check $<TARGET_FILE:accuracy_check_run>)
+
+# accuracy_run(<name> <program> <namelist keys> [EXPECT <regex>]): the test <name>.run, in
+# work/<name>, fixture <name>.
+function(accuracy_run name program keys)
+  cmake_parse_arguments(PARSE_ARGV 3 a "" "EXPECT;TIMEOUT" "")
+  if(TARGET ${program})
+    set(program $<TARGET_FILE:${program}>)
+  endif()
+  add_test(NAME ${name}.run COMMAND sh ${run_sh} ${hard_work}/${name} ${program} "${keys}" ${a_EXPECT})
+  if(NOT a_TIMEOUT)
+    set(a_TIMEOUT 60)
+  endif()
+  set_tests_properties(${name}.run PROPERTIES FIXTURES_SETUP ${name} TIMEOUT ${a_TIMEOUT})
+endfunction()
+
+# accuracy_check(<test> <fixtures> <command>...): a check of the runs of the fixtures.
+function(accuracy_check test fixtures)
+  add_test(NAME ${test} COMMAND ${ARGN})
+  set_tests_properties(${test} PROPERTIES FIXTURES_REQUIRED "${fixtures}" TIMEOUT 60)
+endfunction()
+
+# accuracy_same_files(<test> <dir-a> <dir-b> <fixtures>): f_xv, f_state and f_other identical.
+function(accuracy_same_files test a b fixtures)
+  add_test(NAME ${test} COMMAND ${CMAKE_COMMAND} -E chdir ${hard_work} sh -c
+    "cmp ${a}/f_xv.dat ${b}/f_xv.dat && cmp ${a}/f_state.dat ${b}/f_state.dat && cmp ${a}/f_other.dat ${b}/f_other.dat && echo identical")
+  set_tests_properties(${test} PROPERTIES FIXTURES_REQUIRED "${fixtures}" TIMEOUT 60)
+endfunction()
+
+# The book runs, the oracles of the hard cases that add particles to them.
+accuracy_run(hard.book_tube shock_tube_bgrid "steps = 40")
+accuracy_run(hard.book_cavity shear_cavity_bgrid "steps = 200")
+
+# CI accuracy check: the book shock tube (N = 400, t = 0.2) against the exact solution with free
+# ends, L1 over [-0.35, 0.38]. The bounds are about 15 % above the measured L1 of this scheme
+# (rho 1.05e-2, p 1.14e-2, v 1.61e-2, e 2.20e-2), a tenth of the jump of each quantity.
+accuracy_check(accuracy.shock_tube_l1 hard.book_tube
+  $<TARGET_FILE:accuracy_tube_error> --time 0.2 --dt 0.005 --max rho=0.012,p=0.013,v=0.0185,e=0.025
+  ${hard_work}/hard.book_tube)
+# The reference of the cavity: second-order grid convergence, Burggraf's psi_min and centre.
+add_test(NAME accuracy.cavity_reference_convergence
+  COMMAND accuracy_cavity_reference --check)
+set_tests_properties(accuracy.cavity_reference_convergence PROPERTIES TIMEOUT 120)
+
+# Strong shock, p_L / p_R = 1e4: no NaN, rho > 0, e >= 0, mass exact, momentum to the files'
+# round-off (no walls), energy drift under 3e-3 (measured 9e-4), L1 of rho under 6e-2 (measured
+# 4.5e-2, the contact dominating).
+accuracy_run(hard.strong_shock hard_strong_shock_bgrid "steps = 40, guard = 0.01")
+accuracy_check(hard.strong_shock.stable hard.strong_shock
+  ${check} --momentum 1e-8 --energy-drift 3e-3 ${hard_work}/hard.strong_shock)
+accuracy_check(accuracy.strong_shock_l1 hard.strong_shock
+  $<TARGET_FILE:accuracy_tube_error> --case strong --time 0.2 --dt 0.005 --max rho=0.06,p=0.02
+  ${hard_work}/hard.strong_shock)
+
+# Toro's 123: two rarefactions and a near vacuum (rho* = 0.022).
+accuracy_run(hard.double_rarefaction hard_double_rarefaction_bgrid "steps = 40, guard = 0.01")
+accuracy_check(hard.double_rarefaction.stable hard.double_rarefaction
+  ${check} --momentum 1e-8 --energy-drift 1e-3 ${hard_work}/hard.double_rarefaction)
+accuracy_check(accuracy.double_rarefaction_l1 hard.double_rarefaction
+  $<TARGET_FILE:accuracy_tube_error> --case 123 --time 0.2 --dt 0.005 --max rho=0.005,p=0.0025
+  ${hard_work}/hard.double_rarefaction)
+
+# Coincident and nearly coincident particles (a particle halved into two at the same place or
+# 1e-8 h apart) through whole runs: stable, the book's particles as in the book to the files'
+# last digit, and bgrid's pairs those of direct_find (the files are identical).
+accuracy_run(hard.coincident_tube hard_coincident_tube_bgrid "steps = 40, guard = 0.01")
+accuracy_run(hard.coincident_tube_direct hard_coincident_tube_direct "steps = 40")
+accuracy_check(hard.coincident_tube.stable "hard.coincident_tube;hard.book_tube"
+  ${check} --momentum 1e-8 --energy-drift 1e-3 --first 400 --like ${hard_work}/hard.book_tube 1e-8
+  ${hard_work}/hard.coincident_tube)
+accuracy_same_files(hard.coincident_tube.bgrid_equals_direct hard.coincident_tube
+  hard.coincident_tube_direct "hard.coincident_tube;hard.coincident_tube_direct")
+accuracy_run(hard.coincident_cavity hard_coincident_cavity_bgrid "steps = 200, guard = 0.01")
+accuracy_run(hard.coincident_cavity_direct hard_coincident_cavity_direct "steps = 200")
+accuracy_check(hard.coincident_cavity.stable "hard.coincident_cavity;hard.book_cavity"
+  ${check} --energy-drift 1e-3 --box 0 1e-3 --box-y 0 1e-3 --first 1600
+  --like ${hard_work}/hard.book_cavity 1e-6 ${hard_work}/hard.coincident_cavity)
+accuracy_same_files(hard.coincident_cavity.bgrid_equals_direct hard.coincident_cavity
+  hard.coincident_cavity_direct "hard.coincident_cavity;hard.coincident_cavity_direct")
+
+# Particles far outside the domain (up to 1e6 away): the book's particles move bit for bit as in
+# the book, with bgrid and with direct_find.
+accuracy_run(hard.far_tube hard_far_tube_bgrid "steps = 40, guard = 0.01")
+accuracy_run(hard.far_tube_direct hard_far_tube_direct "steps = 40")
+accuracy_check(hard.far_tube.stable "hard.far_tube;hard.book_tube"
+  ${check} --momentum 1e-8 --energy-drift 1e-3 --first 400 --like ${hard_work}/hard.book_tube 0
+  ${hard_work}/hard.far_tube)
+accuracy_same_files(hard.far_tube.bgrid_equals_direct hard.far_tube hard.far_tube_direct
+  "hard.far_tube;hard.far_tube_direct")
+accuracy_run(hard.far_cavity hard_far_cavity_bgrid "steps = 200, guard = 0.01")
+accuracy_check(hard.far_cavity.stable "hard.far_cavity;hard.book_cavity"
+  ${check} --energy-drift 1e-3 --first 1600 --box 0 1e-3 --box-y 0 1e-3
+  --like ${hard_work}/hard.book_cavity 0 ${hard_work}/hard.far_cavity)
+
+# The book cavity for 10,000 steps (t = 0.5 s): no particle outside the box at any save, and
+# none faster than the lid (1e-3 m/s) from t = 0.1 s on (saves every 0.05 s from step 2000). The
+# impulsive start overshoots the lid speed by a few per cent near the lid for a while (1.075e-3
+# at step 500), so the speed bound starts after the start-up.
+accuracy_run(hard.cavity_long shear_cavity_bgrid
+  "steps = 10000, guard = 0.01, save_step = 1000, series = .true., series_from = 2000" TIMEOUT 120)
+accuracy_check(hard.cavity_long.stable hard.cavity_long
+  ${check} --all-saves --energy-drift 1e-2 --max-speed 1e-3 --box 0 1e-3 --box-y 0 1e-3
+  ${hard_work}/hard.cavity_long)
+
+# A time step just above the stable limit (the book tube at dt = 0.006, limit about 0.00595): the
+# guard stops the run with its message, and no file it wrote holds a NaN or an Inf (every step
+# is saved). Without the guard the same run blows up; at the book's dt the guard lets the run
+# through and changes no byte.
+accuracy_run(hard.dt_above_limit shock_tube_bgrid
+  "dt = 0.006, steps = 200, guard = 0.01, save_step = 1, series = .true."
+  EXPECT "stability guard: step [0-9]+ .*above the stable limit")
+accuracy_check(hard.dt_above_limit.no_nan_written hard.dt_above_limit
+  ${check} --all-saves ${hard_work}/hard.dt_above_limit)
+accuracy_run(hard.dt_above_limit_unguarded shock_tube_bgrid "dt = 0.006, steps = 200")
+accuracy_check(hard.dt_above_limit_unguarded.blows_up hard.dt_above_limit_unguarded
+  ${check} --energy-drift 1 ${hard_work}/hard.dt_above_limit_unguarded)
+set_tests_properties(hard.dt_above_limit_unguarded.blows_up PROPERTIES WILL_FAIL TRUE)
+accuracy_run(hard.dt_stable_guarded shock_tube_bgrid "steps = 40, guard = 0.01")
+accuracy_same_files(hard.dt_stable_guarded.same_as_book hard.dt_stable_guarded hard.book_tube
+  "hard.dt_stable_guarded;hard.book_tube")
+
+# VTK XML output: the book cavity saved at steps 250 and 500, 1600 real and 320 virtual particles.
+accuracy_run(accuracy.vtk shear_cavity_bgrid "steps = 500, save_step = 250, vtk = .true.")
+accuracy_check(accuracy.vtk.valid accuracy.vtk
+  sh ${CMAKE_CURRENT_SOURCE_DIR}/hard/vtk_check.sh ${hard_work}/accuracy.vtk 1920 2)
+set_tests_properties(accuracy.vtk.valid PROPERTIES SKIP_RETURN_CODE 77)

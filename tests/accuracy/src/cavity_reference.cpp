@@ -60,8 +60,8 @@ CavitySolution::CavitySolution(int n, double re) : n_(n), re_(re) {
     // never used).
     for (int j = 0; j <= n; ++j) {
       for (int i = 0; i <= n; ++i) {
-        const double lap = ghost(i + 1, j) + ghost(i - 1, j) + ghost(i, j + 1) +
-                           ghost(i, j - 1) - 4.0 * at(i, j);
+        const double lap =
+            ghost(i + 1, j) + ghost(i - 1, j) + ghost(i, j + 1) + ghost(i, j - 1) - 4.0 * at(i, j);
         w[static_cast<std::size_t>(j) * (n + 1) + i] = -lap / h2;
       }
     }
@@ -106,7 +106,9 @@ double CavitySolution::ghost(int i, int j) const {
   return at(i, j);
 }
 
-double CavitySolution::psi(int i, int j) const { return at(i, j); }
+double CavitySolution::psi(int i, int j) const {
+  return at(i, j);
+}
 
 double CavitySolution::u(int i, int j) const {
   if (j == n_) return (i == 0 || i == n_) ? 0.0 : 1.0;
@@ -135,8 +137,8 @@ void CavitySolution::find_vortex() {
   const double gy = 0.5 * (at(bi, bj + 1) - at(bi, bj - 1));
   const double hxx = at(bi + 1, bj) - 2.0 * at(bi, bj) + at(bi - 1, bj);
   const double hyy = at(bi, bj + 1) - 2.0 * at(bi, bj) + at(bi, bj - 1);
-  const double hxy = 0.25 * (at(bi + 1, bj + 1) - at(bi + 1, bj - 1) - at(bi - 1, bj + 1) +
-                             at(bi - 1, bj - 1));
+  const double hxy =
+      0.25 * (at(bi + 1, bj + 1) - at(bi + 1, bj - 1) - at(bi - 1, bj + 1) + at(bi - 1, bj - 1));
   const double det = hxx * hyy - hxy * hxy;
   double dx = 0.0, dy = 0.0;
   if (det > 0.0) {

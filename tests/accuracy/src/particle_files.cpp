@@ -44,21 +44,30 @@ std::ifstream open(const std::string& file) {
   return in;
 }
 
-}  // namespace
-
-Particles read_particles(const std::string& xv_file, const std::string& state_file,
-                         const std::string& other_file) {
+// Reads the records of the three files; with_count: xv_file starts with the count line, else the
+// count is xv_file's number of lines.
+Particles read_files(const std::string& xv_file, const std::string& state_file,
+                     const std::string& other_file, bool with_count) {
   Particles out;
   std::ifstream xv = open(xv_file);
   std::string text;
   long count = -1;
-  if (!std::getline(xv, text) || !(std::istringstream(text) >> count) || count < 0) {
-    fail(xv_file, 1, "no particle count on the first line");
+  if (with_count) {
+    if (!std::getline(xv, text) || !(std::istringstream(text) >> count) || count < 0) {
+      fail(xv_file, 1, "no particle count on the first line");
+    }
+  } else {
+    count = 0;
+    while (std::getline(xv, text)) {
+      if (!text.empty()) ++count;
+    }
+    xv = open(xv_file);
   }
   out.mass.reserve(count);
   for (long i = 0; i < count; ++i) {
-    const int line = static_cast<int>(i) + 2;
-    if (!std::getline(xv, text)) fail(xv_file, line, "file ends before particle " + std::to_string(i + 1));
+    const int line = static_cast<int>(i) + (with_count ? 2 : 1);
+    if (!std::getline(xv, text))
+      fail(xv_file, line, "file ends before particle " + std::to_string(i + 1));
     const std::vector<double> rec = numbers(text, xv_file, line);
     const int dim = static_cast<int>(rec.size() - 1) / 2;
     if (rec.size() < 3 || rec.size() % 2 == 0 || dim > 3) fail(xv_file, line, "not index, x, v");
@@ -73,7 +82,8 @@ Particles read_particles(const std::string& xv_file, const std::string& state_fi
   std::ifstream st = open(state_file);
   for (long i = 0; i < count; ++i) {
     const int line = static_cast<int>(i) + 1;
-    if (!std::getline(st, text)) fail(state_file, line, "file ends before particle " + std::to_string(i + 1));
+    if (!std::getline(st, text))
+      fail(state_file, line, "file ends before particle " + std::to_string(i + 1));
     const std::vector<double> rec = numbers(text, state_file, line);
     if (rec.size() != 5) fail(state_file, line, "not index, mass, density, pressure, energy");
     out.mass[i] = rec[1];
@@ -93,6 +103,17 @@ Particles read_particles(const std::string& xv_file, const std::string& state_fi
     }
   }
   return out;
+}
+
+}  // namespace
+
+Particles read_particles(const std::string& xv_file, const std::string& state_file,
+                         const std::string& other_file) {
+  return read_files(xv_file, state_file, other_file, true);
+}
+
+Particles read_initial_particles(const std::string& dir) {
+  return read_files(dir + "/ini_xv.dat", dir + "/ini_state.dat", dir + "/ini_other.dat", false);
 }
 
 std::string companion_file(const std::string& xv_file, const std::string& what) {

@@ -24,6 +24,10 @@ struct Particles {
 Particles read_particles(const std::string& xv_file, const std::string& state_file,
                          const std::string& other_file = "");
 
+/// Reads the initial files of a run, DIR/ini_xv.dat, ini_state.dat and ini_other.dat, which have
+/// no count line (their particle count is their number of lines). Throws like read_particles.
+Particles read_initial_particles(const std::string& dir);
+
 /// The file name that goes with a positions file: "f_xv" (the last occurrence) replaced by
 /// what, e.g. state_file_for("run/f_xv_00000500.dat", "f_state") == "run/f_state_00000500.dat".
 /// For "xv_vp.dat" the prefix "xv" is replaced ("state_vp.dat"). Throws when neither is found.

@@ -12,7 +12,9 @@ namespace accuracy {
 
 namespace {
 
-bool is_vacuum(const GasState& s) { return s.rho == 0.0 && s.p == 0.0; }
+bool is_vacuum(const GasState& s) {
+  return s.rho == 0.0 && s.p == 0.0;
+}
 
 void check_state(const GasState& s, const char* side) {
   if (!(s.rho >= 0.0) || !(s.p >= 0.0) || !std::isfinite(s.rho) || !std::isfinite(s.p) ||
@@ -199,11 +201,15 @@ GasState RiemannProblem::sample(double s) const {
   return right_fan(s);
 }
 
-double RiemannProblem::slowest() const { return std::min(left_head_, left_tail_); }
-double RiemannProblem::fastest() const { return std::max(right_head_, right_tail_); }
+double RiemannProblem::slowest() const {
+  return std::min(left_head_, left_tail_);
+}
+double RiemannProblem::fastest() const {
+  return std::max(right_head_, right_tail_);
+}
 
-FreeEndTube::FreeEndTube(double a, double m, double b, const GasState& left,
-                         const GasState& right, double gamma)
+FreeEndTube::FreeEndTube(double a, double m, double b, const GasState& left, const GasState& right,
+                         double gamma)
     : a_(a),
       m_(m),
       b_(b),

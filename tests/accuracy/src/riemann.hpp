@@ -10,7 +10,8 @@
 
 namespace accuracy {
 
-/// A gas state: density, velocity, pressure. Vacuum is rho = 0 and p = 0 (its velocity is not used).
+/// A gas state: density, velocity, pressure. Vacuum is rho = 0 and p = 0 (its velocity is not
+/// used).
 struct GasState {
   double rho = 0.0;
   double v = 0.0;
@@ -80,7 +81,8 @@ class FreeEndTube {
   FreeEndTube(double a, double m, double b, const GasState& left, const GasState& right,
               double gamma);
 
-  /// The exact state at x and time t > 0 (the initial state at t = 0). Valid for t <= valid_until().
+  /// The exact state at x and time t > 0 (the initial state at t = 0). Valid for t <=
+  /// valid_until().
   GasState at(double x, double t) const;
 
   /// The time at which waves of neighbouring problems meet (infinity if never): after it the

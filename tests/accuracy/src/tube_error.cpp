@@ -8,12 +8,10 @@ namespace accuracy {
 FreeEndTube tube_case(const std::string& name) {
   const double gamma = 1.4;
   if (name == "sod") {
-    return FreeEndTube(-0.6, 0.0, 0.6, GasState{1.0, 0.0, 1.0}, GasState{0.25, 0.0, 0.1795},
-                       gamma);
+    return FreeEndTube(-0.6, 0.0, 0.6, GasState{1.0, 0.0, 1.0}, GasState{0.25, 0.0, 0.1795}, gamma);
   }
   if (name == "strong") {
-    return FreeEndTube(-0.6, 0.0, 0.6, GasState{1.0, 0.0, 1.0}, GasState{0.25, 0.0, 1e-4},
-                       gamma);
+    return FreeEndTube(-0.6, 0.0, 0.6, GasState{1.0, 0.0, 1.0}, GasState{0.25, 0.0, 1e-4}, gamma);
   }
   if (name == "123") {
     return FreeEndTube(-0.6, 0.0, 0.6, GasState{1.0, -2.0, 0.4}, GasState{1.0, 2.0, 0.4}, gamma);

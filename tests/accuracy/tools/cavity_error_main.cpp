@@ -138,9 +138,9 @@ int main(int argc, char** argv) {
     const Profile ref = read_profile(reference);
     accuracy::Particles walls;
     if (!virtual_file.empty()) {
-      walls = accuracy::read_particles(virtual_file,
-                                       accuracy::companion_file(virtual_file, "f_state"),
-                                       accuracy::companion_file(virtual_file, "f_other"));
+      walls =
+          accuracy::read_particles(virtual_file, accuracy::companion_file(virtual_file, "f_state"),
+                                   accuracy::companion_file(virtual_file, "f_other"));
     }
     // Sums over the snapshots of the interpolated velocities, and of their squares.
     std::vector<double> su(kSamples, 0.0), sv(kSamples, 0.0), su2(kSamples, 0.0),
@@ -149,8 +149,8 @@ int main(int argc, char** argv) {
     std::size_t particles = 0;
     accuracy::Particles last;
     for (const std::string& f : files) {
-      accuracy::Particles run = accuracy::read_particles(
-          f, accuracy::companion_file(f, "f_state"), accuracy::companion_file(f, "f_other"));
+      accuracy::Particles run = accuracy::read_particles(f, accuracy::companion_file(f, "f_state"),
+                                                         accuracy::companion_file(f, "f_other"));
       if (run.dim != 2) throw std::runtime_error(f + ": not a 2-D run");
       particles = run.size();
       for (std::size_t j = 0; j < run.size(); ++j) {

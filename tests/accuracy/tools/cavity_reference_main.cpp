@@ -57,7 +57,9 @@ double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
   return d;
 }
 
-double order(double coarse, double fine) { return std::log2(coarse / fine); }
+double order(double coarse, double fine) {
+  return std::log2(coarse / fine);
+}
 
 }  // namespace
 
@@ -83,8 +85,8 @@ int main(int argc, char** argv) {
       usage("unknown argument " + a);
     }
   }
-  if (grids.size() != 3 || grids[1] != 2 * grids[0] || grids[2] != 2 * grids[1] ||
-      grids[0] < 20 || grids[0] % 20 != 0) {
+  if (grids.size() != 3 || grids[1] != 2 * grids[0] || grids[2] != 2 * grids[1] || grids[0] < 20 ||
+      grids[0] % 20 != 0) {
     usage("--grids takes three grids N, 2N, 4N with N a multiple of 20");
   }
   try {
@@ -105,10 +107,10 @@ int main(int argc, char** argv) {
     const double dv12 = max_diff(v_line(*s[1]), v_line(*s[2]));
     const double p_u = order(du01, du12), p_v = order(dv01, dv12);
     std::printf("observed order: psi_min %.3f, u(1/2, y) %.3f, v(x, 1/2) %.3f\n", p_psi, p_u, p_v);
-    std::printf("finest grid N = %d, error estimate (Richardson): psi_min %.2e, u %.2e U,"
-                " v %.2e U\n",
-                grids[2], std::abs(s[1]->psi_min() - s[2]->psi_min()) / 3.0, du12 / 3.0,
-                dv12 / 3.0);
+    std::printf(
+        "finest grid N = %d, error estimate (Richardson): psi_min %.2e, u %.2e U,"
+        " v %.2e U\n",
+        grids[2], std::abs(s[1]->psi_min() - s[2]->psi_min()) / 3.0, du12 / 3.0, dv12 / 3.0);
 
     // Re against Stokes on the finest grid.
     double stokes_diff = 0.0;
@@ -119,9 +121,10 @@ int main(int argc, char** argv) {
         stokes_diff = std::max(stokes_diff, std::abs(f.u(f.n() / 2, j) - stokes.u(f.n() / 2, j)));
         stokes_diff = std::max(stokes_diff, std::abs(f.v(j, f.n() / 2) - stokes.v(j, f.n() / 2)));
       }
-      std::printf("Re = %g against Stokes flow (N = %d): psi_min %.9f against %.9f, largest"
-                  " centreline difference %.2e U\n",
-                  re, grids[2], f.psi_min(), stokes.psi_min(), stokes_diff);
+      std::printf(
+          "Re = %g against Stokes flow (N = %d): psi_min %.9f against %.9f, largest"
+          " centreline difference %.2e U\n",
+          re, grids[2], f.psi_min(), stokes.psi_min(), stokes_diff);
     }
 
     if (!profiles.empty()) {

@@ -41,9 +41,10 @@ double number(const char* text) {
 }
 
 void print(const accuracy::WindowError& w) {
-  std::printf("window %-17s %9.5f %9.5f particles %6d L1 rho %.6e p %.6e v %.6e e %.6e"
-              " rho_volume %.6e\n",
-              w.name.c_str(), w.lo, w.hi, w.particles, w.rho, w.p, w.v, w.e, w.rho_volume);
+  std::printf(
+      "window %-17s %9.5f %9.5f particles %6d L1 rho %.6e p %.6e v %.6e e %.6e"
+      " rho_volume %.6e\n",
+      w.name.c_str(), w.lo, w.hi, w.particles, w.rho, w.p, w.v, w.e, w.rho_volume);
 }
 
 }  // namespace
@@ -116,8 +117,8 @@ int main(int argc, char** argv) {
       out << "# x rho rho_exact p p_exact v v_exact e e_exact\n";
       out.precision(10);
       for (const accuracy::Compared& q : c) {
-        out << q.x << ' ' << q.rho << ' ' << q.rho_ex << ' ' << q.p << ' ' << q.p_ex << ' '
-            << q.v << ' ' << q.v_ex << ' ' << q.e << ' ' << q.e_ex << '\n';
+        out << q.x << ' ' << q.rho << ' ' << q.rho_ex << ' ' << q.p << ' ' << q.p_ex << ' ' << q.v
+            << ' ' << q.v_ex << ' ' << q.e << ' ' << q.e_ex << '\n';
       }
     }
     if (!exact.empty()) {

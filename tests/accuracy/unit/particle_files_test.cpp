@@ -37,8 +37,7 @@ TEST(ParticleFiles, ReadsOneDimension) {
 }
 
 TEST(ParticleFiles, ReadsTwoDimensionsAndOther) {
-  const std::string xv = write("b_f_xv.dat",
-                               " 1\n ****** 0.1E-03 0.2E-03 0.3E-06 -.4E-06\n");
+  const std::string xv = write("b_f_xv.dat", " 1\n ****** 0.1E-03 0.2E-03 0.3E-06 -.4E-06\n");
   const std::string st = write("b_f_state.dat", " 1 0.6E-06 0.1E+04 0.1E+00 0.357E+03\n");
   const std::string ot = write("b_f_other.dat", " 1    2  0.25E-04\n");
   const accuracy::Particles p = accuracy::read_particles(xv, st, ot);

@@ -35,11 +35,11 @@ TEST(Riemann, LiuShockTubeWavesAtTimeZeroPointTwo) {
   const FreeEndTube tube = accuracy::tube_case("sod");
   const RiemannProblem& r = tube.membrane();
   const double t = 0.2;
-  EXPECT_NEAR(r.u_star() * t, 0.1346205, k7);        // contact
-  EXPECT_NEAR(r.left_head() * t, -0.2366432, k7);    // rarefaction head
-  EXPECT_NEAR(r.left_tail() * t, -0.0750985, k7);    // rarefaction tail
-  EXPECT_NEAR(r.right_head() * t, 0.2969486, k7);    // shock
-  EXPECT_NEAR(-0.6 + tube.left_end().fastest() * t, -0.3633568, k7);   // end-fan heads
+  EXPECT_NEAR(r.u_star() * t, 0.1346205, k7);                         // contact
+  EXPECT_NEAR(r.left_head() * t, -0.2366432, k7);                     // rarefaction head
+  EXPECT_NEAR(r.left_tail() * t, -0.0750985, k7);                     // rarefaction tail
+  EXPECT_NEAR(r.right_head() * t, 0.2969486, k7);                     // shock
+  EXPECT_NEAR(-0.6 + tube.left_end().fastest() * t, -0.3633568, k7);  // end-fan heads
   EXPECT_NEAR(0.6 + tube.right_end().slowest() * t, 0.3994807, k7);
   EXPECT_GT(tube.valid_until(), 0.2);
 }
@@ -116,14 +116,14 @@ TEST(Riemann, GeneratedVacuum) {
 TEST(Riemann, FreeEndTubeRegions) {
   const FreeEndTube tube = accuracy::tube_case("sod");
   const double t = 0.2;
-  EXPECT_NEAR(tube.at(0.1, t).rho, 0.5466630, k7);   // between tail and contact
-  EXPECT_NEAR(tube.at(0.2, t).rho, 0.4573279, k7);   // between contact and shock
-  EXPECT_EQ(tube.at(-0.3, t).rho, 1.0);              // undisturbed left plateau
-  EXPECT_EQ(tube.at(0.35, t).rho, 0.25);             // undisturbed right plateau
-  EXPECT_LT(tube.at(-0.5, t).rho, 1.0);              // inside the left end fan
+  EXPECT_NEAR(tube.at(0.1, t).rho, 0.5466630, k7);  // between tail and contact
+  EXPECT_NEAR(tube.at(0.2, t).rho, 0.4573279, k7);  // between contact and shock
+  EXPECT_EQ(tube.at(-0.3, t).rho, 1.0);             // undisturbed left plateau
+  EXPECT_EQ(tube.at(0.35, t).rho, 0.25);            // undisturbed right plateau
+  EXPECT_LT(tube.at(-0.5, t).rho, 1.0);             // inside the left end fan
   EXPECT_GT(tube.at(-0.5, t).v, -1e9);
-  EXPECT_LT(tube.at(-0.5, t).v, 0.0);                // the gas there moves outwards
-  EXPECT_EQ(tube.at(-2.0, t).rho, 0.0);              // beyond the vacuum front
+  EXPECT_LT(tube.at(-0.5, t).v, 0.0);    // the gas there moves outwards
+  EXPECT_EQ(tube.at(-2.0, t).rho, 0.0);  // beyond the vacuum front
   EXPECT_EQ(tube.at(0.5, 0.0).rho, 0.25);
   EXPECT_THROW(FreeEndTube(0.0, 0.0, 1.0, GasState{1, 0, 1}, GasState{1, 0, 1}, 1.4),
                std::invalid_argument);
