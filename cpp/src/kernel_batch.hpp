@@ -157,6 +157,17 @@ inline void store_gradients(const typename Lanes<L>::D* g, double* out) {
     const V hi = BGRID_SHUFFLE(g[0], g[1], 2, 6, 3, 7);
     std::memcpy(out, &lo, sizeof lo);
     std::memcpy(out + L, &hi, sizeof hi);
+  } else if constexpr (Dim == 3 && L == 4) {
+    // [a0 b0 c0 a1] [b1 c1 a2 b2] [c2 a3 b3 c3] from a = g[0], b = g[1], c = g[2].
+    const V t0 = BGRID_SHUFFLE(g[0], g[1], 0, 4, 0, 1);
+    const V t1 = BGRID_SHUFFLE(g[0], g[1], 5, 0, 2, 6);
+    const V t2 = BGRID_SHUFFLE(g[0], g[1], 0, 3, 7, 0);
+    const V o0 = BGRID_SHUFFLE(t0, g[2], 0, 1, 4, 3);
+    const V o1 = BGRID_SHUFFLE(t1, g[2], 0, 5, 2, 3);
+    const V o2 = BGRID_SHUFFLE(t2, g[2], 6, 1, 2, 7);
+    std::memcpy(out, &o0, sizeof o0);
+    std::memcpy(out + L, &o1, sizeof o1);
+    std::memcpy(out + 2 * L, &o2, sizeof o2);
   } else {
     for (int l = 0; l < L; ++l)
       for (int d = 0; d < Dim; ++d) out[l * Dim + d] = g[d][l];

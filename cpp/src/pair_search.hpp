@@ -176,13 +176,13 @@ struct WriteSink {
       }
     }
     if (stream) {
-      stream_copy(out.pair_i + k, b.i, mw);
-      stream_copy(out.pair_j + k, b.j, mw);
+      stream_copy_isa<I>(out.pair_i + k, b.i, mw);
+      stream_copy_isa<I>(out.pair_j + k, b.j, mw);
       if constexpr (kKernel) {
         alignas(64) double w[kBatchRoom], dwdx[Dim * kBatchRoom];
         evaluate<I>(b, mw, w, dwdx, true);
-        stream_copy(out.w + k, w, mw);
-        stream_copy(out.dwdx + k * Dim, dwdx, mw * Dim);
+        stream_copy_isa<I>(out.w + k, w, mw);
+        stream_copy_isa<I>(out.dwdx + k * Dim, dwdx, mw * Dim);
       }
     } else {
       std::memcpy(out.pair_i + k, b.i, sizeof(int) * mw);
