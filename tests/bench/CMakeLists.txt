@@ -100,7 +100,7 @@ if(BGRID_BUILD_TESTS)
   # others (a CTest fixture).
   set(run_all ${CMAKE_CURRENT_SOURCE_DIR}/run_all.sh)
   set(smoke ${CMAKE_CURRENT_BINARY_DIR}/smoke)
-  foreach(section pairs1d pairs2d pairs3d shock_tube cavity)
+  foreach(section pairs1d pairs2d pairs3d shock_tube cavity profile)
     add_test(NAME bench.${section}_smoke
       COMMAND ${run_all} --quick --fresh --results ${smoke}/results --work ${smoke}/work
               ${PROJECT_BINARY_DIR} ${section})

@@ -8,6 +8,7 @@
 #   pairs1d pairs2d pairs3d   the pair-search benchmark on the 1-, 2- and 3-D sets (pairs: all three)
 #   shock_tube cavity         the paper's parameter studies with the legacy_sph drivers (paper: both)
 #   plots                     the figures, from the tables that exist
+#   profile                   perf profiles of bgrid on the sets of the issue's targets
 #
 # Options:
 #   --quick          tiny sizes and steps, for the smoke tests (ctest -R bench)
@@ -20,6 +21,8 @@
 #                    extrapolated (default 60)
 #   --run-limit S    paper study: a driver run predicted over S seconds is shortened to fewer
 #                    steps and extrapolated per step (default 300)
+#   --note TEXT      a remark on the conditions of the measurement (e.g. a shared machine),
+#                    kept with every unit measured in this run and printed in the table headers
 #   --plan           print the units and the expected time, run nothing
 #
 # The work is split into units (one point set, or one driver run). A finished unit is kept in
@@ -40,12 +43,13 @@ usage() {
   exit 2
 }
 
-quick=0 fresh=0 plan=0 results="" work="" pair_limit="" run_limit="" build_dir="" sections=()
+quick=0 fresh=0 plan=0 note="" results="" work="" pair_limit="" run_limit="" build_dir="" sections=()
 while (($#)); do
   case "$1" in
     --quick) quick=1 ;;
     --fresh) fresh=1 ;;
     --plan) plan=1 ;;
+    --note) note=${2:?--note needs a text}; shift ;;
     --results) results=${2:?--results needs a folder}; shift ;;
     --work) work=${2:?--work needs a folder}; shift ;;
     --pair-limit) pair_limit=${2:?--pair-limit needs seconds}; shift ;;
@@ -70,18 +74,21 @@ else
   work=${work:-$build_dir/bench_work}
 fi
 pair_limit=${pair_limit:-60}
+# Paper study: a driver run shorter than this (wall clock, seconds) is made five times and the
+# median (by whole-run time) is kept.
+repeat_below=2
 run_limit=${run_limit:-300}
 mkdir -p "$results" "$work"
 results=$(cd "$results" && pwd)
 work=$(cd "$work" && pwd)
 
-((${#sections[@]})) || sections=(pairs shock_tube cavity plots)
+((${#sections[@]})) || sections=(pairs shock_tube cavity plots profile)
 expanded=()
 for s in "${sections[@]}"; do
   case "$s" in
     pairs) expanded+=(pairs1d pairs2d pairs3d) ;;
     paper) expanded+=(shock_tube cavity) ;;
-    pairs1d | pairs2d | pairs3d | shock_tube | cavity | plots) expanded+=("$s") ;;
+    pairs1d | pairs2d | pairs3d | shock_tube | cavity | plots | profile) expanded+=("$s") ;;
     *) echo "run_all.sh: unknown section '$s'" >&2; usage ;;
   esac
 done
@@ -108,7 +115,7 @@ say() { printf '[%s] %s\n' "$(clock "$(elapsed)")" "$*" >&2; }
 die() { say "FAILED: $*"; exit 1; }
 
 expected_file=$script_dir/expected_times.txt
-((quick)) && expected_file=/dev/null
+if ((quick)) || [[ ! -f $expected_file ]]; then expected_file=/dev/null; fi
 unit_times=$work/unit_times.txt
 # expected <unit> <default>: the unit's seconds in the reference run.
 expected() {
@@ -183,10 +190,11 @@ for s in "${sections[@]}"; do
       done
       ;;
     plots) add_unit "plots" plots ;;
+    profile) add_unit "profile" profile ;;
   esac
 done
 
-unit_default() { case "$1" in pairs:*) echo 60 ;; run:*) echo 30 ;; *) echo 5 ;; esac; }
+unit_default() { case "$1" in pairs:*) echo 60 ;; run:*) echo 30 ;; profile) echo 60 ;; *) echo 5 ;; esac; }
 
 # The keys that mark a finished unit: the checksum of its program and the options that change
 # its result. unit_key <unit>; unit_key_file <unit>.
@@ -237,8 +245,13 @@ if ((plan)); then
   exit 0
 fi
 
+if [[ $expected_file == /dev/null ]]; then
+  basis="no reference times: $(unit_default pairs:) s per point set and $(unit_default run:) s per run assumed"
+else
+  basis="from the reference times of tests/bench/$(basename "$expected_file")"
+fi
 say "sections: ${sections[*]}; ${#units[@]} units, $reused of them finished earlier and reused;" \
-  "expected $(clock "$total_expected") (h:mm:ss, from $(basename "$expected_file"))"
+  "expected $(clock "$total_expected") (h:mm:ss; $basis)"
 say "results: $results; work: $work"
 
 done_units=0 remaining_expected=$total_expected
@@ -278,12 +291,14 @@ pairs_section() {
     key=$(unit_key "pairs:$set")
     t0=$(now)
     rm -f "$dir/$set.key"
+    unit_env "$dir/$set.env.tmp" "pair limit $pair_limit s"
     if ! "$exe" "${opts[@]}" --set "$set" --pairs "$dir/$set.pairs.tmp" --sweep "$dir/$set.sweep.tmp" \
       2> >(tee "$dir/$set.log" | sed 's/^/    /' >&2); then
       die "bgrid_bench_pairs_${dim}d --set $set (log: $dir/$set.log)"
     fi
     mv "$dir/$set.pairs.tmp" "$dir/$set.pairs"
     mv "$dir/$set.sweep.tmp" "$dir/$set.sweep"
+    mv "$dir/$set.env.tmp" "$dir/$set.env"
     echo "$key" >"$dir/$set.key"
     unit_done "pairs:$set" "$(awk -v a="$t0" -v b="$(now)" 'BEGIN { print b - a }')"
   done
@@ -292,32 +307,79 @@ pairs_section() {
 # The tables pairs.txt and pairs_sweep.txt from every finished set, in the order of the sets.
 assemble_pairs() {
   local dir=$work/pairs out=$results/pairs.txt sweep=$results/pairs_sweep.txt d set files=() sweeps=()
+  local envs=()
   for d in 1 2 3; do
     for set in $(pair_sets "$d"); do
-      [[ -f $dir/$set.key ]] && files+=("$dir/$set.pairs") && sweeps+=("$dir/$set.sweep")
+      if [[ -f $dir/$set.key ]]; then
+        files+=("$dir/$set.pairs") sweeps+=("$dir/$set.sweep") envs+=("$dir/$set.env")
+      fi
     done
   done
   ((${#files[@]})) || return 0
   {
     echo "# pair-search benchmark (tests/bench/bench_pairs.cpp): one row per set and method"
     "$bench_bin/bgrid_bench_pairs_1d" --flags --limit "$pair_limit" | sed 1d
-    echo "# $(machine_line)"
+    echo "# $(machine_line "${envs[@]}")"
     awk 'FNR == 1 && NR != 1 { next } 1' "${files[@]}"
   } >"$out"
   {
     echo "# bgrid on 1 thread against the divisions per axis (requested, and used after the"
     echo "# finder's caps); 'skipped': estimated over the sweep's candidate budget; 'auto': the"
     echo "# automatic choice. Every measured row has the automatic row's pairs, bit for bit."
-    echo "# $(machine_line)"
+    echo "# $(machine_line "${envs[@]}")"
     awk 'FNR == 1 && NR != 1 { next } 1' "${sweeps[@]}"
   } >"$sweep"
   say "wrote $out and $sweep"
 }
 
-machine_line() {
+# The source tree the build was configured from (its commit is the one measured).
+build_source=$(awk -F= '/^CMAKE_HOME_DIRECTORY:/ { print $2 }' "$build_dir/CMakeCache.txt" 2>/dev/null || true)
+build_source=${build_source:-$source_dir}
+commit_line() {
+  local c
+  c=$(git -C "$build_source" rev-parse --short HEAD 2>/dev/null || echo unknown)
+  git -C "$build_source" diff --quiet HEAD -- cpp fortran legacy_sph tests/bench 2>/dev/null ||
+    c="$c (with uncommitted changes)"
+  echo "$c"
+}
+build_commit=$(commit_line)
+cpu_line() {
   local cpu
   cpu=$(awk -F': ' '/^model name/ { print $2; exit }' /proc/cpuinfo 2>/dev/null || true)
-  echo "machine: ${cpu:-unknown CPU}, $(nproc) cores; commit $(git -C "$source_dir" rev-parse --short HEAD 2>/dev/null || echo unknown)$(git -C "$source_dir" diff --quiet HEAD -- cpp fortran legacy_sph tests/bench 2>/dev/null || echo ' (modified)'); $(date -u +%Y-%m-%dT%H:%MZ)"
+  echo "${cpu:-unknown CPU}, $(nproc) cores"
+}
+# unit_env <file> <limit>: the conditions of a unit's measurement, kept beside its result: the
+# commit of the build, the time (UTC), the load average before it, the run's --note, the limit.
+unit_env() {
+  printf '%s\t%s\t%s\t%s\t%s\n' "$build_commit" "$(date -u +%Y-%m-%dT%H:%MZ)" \
+    "$(cut -d' ' -f1 /proc/loadavg 2>/dev/null || echo -)" "${note:--}" "$2" >"$1"
+}
+# machine_line <env files...>: one header line from the units' conditions (the current ones for
+# units measured before they were kept).
+machine_line() {
+  local cpu
+  cpu=$(cpu_line)
+  {
+    for f in "$@"; do
+      if [[ -f $f ]]; then cat "$f"; else
+        printf '%s\t%s\t%s\t%s\n' "$build_commit" "$(date -u +%Y-%m-%dT%H:%MZ)" - "${note:--}"; fi
+    done
+    (($#)) || printf '%s\t%s\t%s\t%s\n' "$build_commit" "$(date -u +%Y-%m-%dT%H:%MZ)" - "${note:--}"
+  } | awk -F'\t' -v cpu="$cpu" '
+    !($1 in c) { c[$1] = 1; cs = cs (cs == "" ? "" : ", ") $1 }
+    first == "" || $2 < first { first = $2 }
+    last == "" || $2 > last { last = $2 }
+    $3 != "-" { if (lo == "" || $3 < lo) lo = $3; if (hi == "" || $3 > hi) hi = $3 }
+    $4 != "-" && !($4 in n) { n[$4] = 1; ns = ns (ns == "" ? "" : "; ") $4 }
+    $5 != "" && !($5 in l) { l[$5] = 1; ls = ls (ls == "" ? "" : ", ") $5 }
+    END {
+      printf "machine: %s; commit %s; measured %s", cpu, cs, first
+      if (last != first) printf " to %s", last
+      if (lo != "") printf "; load average before a unit %s to %s", lo, hi
+      if (ls != "") printf "; %s", ls
+      if (ns != "") printf "\n# note: %s", ns
+      printf "\n"
+    }'
 }
 
 # ----------------------------------------------------------------------------------------------
@@ -395,6 +457,7 @@ paper_unit() {
   key=$(unit_key "$unit")
   t0=$(now)
   rm -f "$rec.key"
+  unit_env "$rec.env.tmp" "run limit $run_limit s"
   local dir=$work/paper/runs/${scene}_${n}_${method}_${div}_${threads}
   local per_step_pred="" full_pred="" prev_rec=""
   # A prediction from the previous case of the same run: per-step time times (N / N_prev)^2,
@@ -436,8 +499,18 @@ paper_unit() {
     else
       line=$(drive "$dir" "$scene" "$n" "$method" "$div" "$threads" "$steps_run")
     fi
-    read -r search total wall sum <<<"$line"
     timing=measured
+    if ((steps_run == steps)) && awk -v w="$(echo "$line" | awk '{ print $3 }')" -v r="$repeat_below" \
+      'BEGIN { exit !(w < r) }'; then
+      # A short run is at the mercy of anything else on the machine: the median of five.
+      local lines=$line k
+      for k in 2 3 4 5; do lines+=$'\n'$(drive "$dir" "$scene" "$n" "$method" "$div" "$threads" "$steps"); done
+      [[ $(echo "$lines" | awk '{ print $4 }' | sort -u | wc -l) == 1 ]] ||
+        die "$unit: the repeated runs wrote different output files"
+      line=$(echo "$lines" | sort -g -k2,2 | sed -n 3p)
+      timing=median_of_5
+    fi
+    read -r search total wall sum <<<"$line"
     if ((steps_run < steps)); then
       timing="per_step_from_$steps_run"
       read -r search total wall < <(awk -v s="$search" -v t="$total" -v w="$wall" -v r="$steps_run" \
@@ -454,6 +527,7 @@ paper_unit() {
     check=$(drive "$dir.check" "$scene" "$n" bgrid auto 1 "$steps_run")
     echo "$check" | awk '{ print $4 }' >"$rec.check"
   fi
+  mv "$rec.env.tmp" "$rec.env"
   echo "$key" >"$rec.key"
   unit_done "$unit" "$(awk -v a="$t0" -v b="$(now)" 'BEGIN { print b - a }')"
 }
@@ -496,7 +570,8 @@ assemble_paper() {
     echo "# ratios: this row's time / direct_find's time of the same case (the paper's measure);"
     echo "# share: neighbour search / whole run. bgrid: the drop-in, BGRID_DIVISIONS = divisions"
     echo "# per axis (auto: unset), OMP_NUM_THREADS = threads; direct_find and link_list: 1 thread."
-    echo "# wall: the whole process (start-up and output included). timing: measured;"
+    echo "# wall: the whole process (start-up and output included). timing: measured (one run);"
+    echo "# median_of_5: a run under $repeat_below s made five times, the one of median whole-run time;"
     echo "# per_step_from_<s>: s of the steps run, times scaled by steps / s (start-up kept once);"
     echo "# model_N2_from_<case>: direct_find's search per step at that case times (N / N_case)^2,"
     echo "# plus this case's non-search step time and start-up from its bgrid auto run."
@@ -505,7 +580,7 @@ assemble_paper() {
       "| bgrid library (C++):" \
       "$(awk '$1 == "base" || $1 == "bgrid" { $1 = ""; printf "%s", $0 }' "$flags_c" | sed 's/ -W[^ ]*//g; s/^ *//')"
     echo "# the output files of every bgrid run and of direct_find with the same steps are identical (checked)"
-    echo "# $(machine_line)"
+    echo "# $(machine_line "${recs[@]/%/.env}")"
     printf '%-10s %6s %9s %-11s %7s %9s %6s %9s %13s %13s %13s %12s %12s %8s %s\n' scene case \
       particles method threads divisions steps steps_run search_s total_s wall_s search_ratio \
       total_ratio share timing
@@ -536,10 +611,14 @@ summarise_paper() {
     echo "# The paper's parameter studies, per case: direct_find's whole run, the best swept division"
     echo "# count and the automatic choice (bgrid drop-in, 1 thread; auto2: 2 threads). Ratios are"
     echo "# bgrid / direct_find of the whole run (t) or of the neighbour search (s); auto_best ="
-    echo "# automatic / best swept whole run; share = search / whole run of the automatic choice."
+    echo "# automatic / best swept whole run; share = search / whole run of the automatic choice;"
+    echo "# floor_t = (whole run - search) of the automatic choice / direct_find's whole run: the"
+    echo "# whole-run ratio if bgrid's search cost nothing (the rest of the step is the same code)."
     echo "# Paper (Kawada et al.): shock tube 10,000 below 10 % (64-128 divisions), cavity 1000 x 1000"
     echo "# below 1 % (about 32). Targets: ten times better (1 %, 0.1 %); at 200 x 200 share < 25 %."
-    echo "# $(machine_line)"
+    for s in "${files[@]}"; do
+      grep -h '^# machine:\|^# note:' "$s" | sed "s/^# machine: /# machine ($(basename "$s" .txt)): /"
+    done | awk '!seen[$0]++'
     awk '
       function r(a, b) { return (a == "" || b == "" || b == 0) ? "-" : sprintf("%.5f", a / b) }
       /^#/ || $1 == "scene" { next }
@@ -549,19 +628,20 @@ summarise_paper() {
       $4 == "bgrid" && $6 == "auto" && $5 == 1 { at[k] = $10; as[k] = $9 }
       $4 == "bgrid" && $6 == "auto" && $5 == 2 { a2[k] = $10 }
       END {
-        f = "%-10s %6s %9s %12s %-20s %8s %9s %9s %9s %9s %9s %9s %8s %-12s %s\n"
+        f = "%-10s %6s %9s %12s %-20s %8s %9s %9s %9s %9s %9s %9s %8s %9s %-12s %s\n"
         printf f, "scene", "case", "particles", "direct_t_s", "direct_timing", "best_div", "best_t",
-          "best_s", "auto_t", "auto_s", "auto_best", "auto2_t", "share", "claim", "target"
+          "best_s", "auto_t", "auto_s", "auto_best", "auto2_t", "share", "floor_t", "claim", "target"
         for (i = 1; i <= n; i++) {
           k = order[i]; split(k, c, " ")
           claim = "-"; target = "-"
           if (c[1] == "shock_tube" && c[2] == 10000) { claim = "t<0.10"; target = "t,s<0.01" }
           if (c[1] == "cavity" && c[2] == 1000) { claim = "t<0.01"; target = "t,s<0.001" }
           if (c[1] == "cavity" && c[2] == 200) target = "share<0.25"
-          printf f, c[1], c[2], part[k], (k in dt) ? sprintf("%.4f", dt[k]) : "-",
+          printf f, c[1], c[2], part[k], (k in dt) ? sprintf("%.6g", dt[k]) : "-",
             (k in dtim) ? dtim[k] : "-", (k in bd) ? bd[k] : "-", r(bt[k], dt[k]), r(bs[k], ds[k]),
             r(at[k], dt[k]), r(as[k], ds[k]), r(at[k], bt[k]), r(a2[k], dt[k]),
-            (k in at) ? sprintf("%.4f", as[k] / at[k]) : "-", claim, target
+            (k in at) ? sprintf("%.4f", as[k] / at[k]) : "-",
+            (k in dt && k in at) ? sprintf("%.5f", (at[k] - as[k]) / dt[k]) : "-", claim, target
         }
       }' "${files[@]}"
   } >"$out"
@@ -586,12 +666,125 @@ plots_section() {
 }
 
 # ----------------------------------------------------------------------------------------------
+# Section: profiles of bgrid (perf, cpu-clock sampling) on the sets of the issue's targets, so
+# that a missed target comes with the profile that shows where the time goes.
+
+if ((quick)); then
+  profile_sets=$(pair_sets 2 | head -1)
+else
+  profile_sets="lattice2d_1000x1000 lattice3d_100x100x100 lattice1d_1e6 cluster2d_outliers_1e6"
+fi
+
+# The cavity driver with the drop-in at the case of the share target (200 x 200), 100 steps: where
+# a step's time goes, the search against the rest of the SPH step.
+profile_driver() {
+  local n=200 steps=100 dir=$work/profile/cavity_run out env program
+  ((quick)) && n=20 steps=5
+  out=$results/profile_cavity_$n.txt env=$work/profile/cavity_$n.env
+  program=$(program_of cavity bgrid)
+  rm -rf "$dir" && mkdir -p "$dir/data"
+  echo "&run n = $n, steps = $steps, output_dir = 'data' /" >"$dir/run.nml"
+  unit_env "$env" ""
+  if ! (cd "$dir" && OMP_NUM_THREADS=1 exec perf record -q -e cpu-clock -F 999 -o perf.data -- \
+    "$program" run.nml >run.log 2>perf.log </dev/null); then
+    say "perf record failed on $(basename "$program") (log: $dir/perf.log): no profile of it"
+    return 0
+  fi
+  {
+    echo "# profile of the cavity driver with the bgrid drop-in: perf record -e cpu-clock -F 999 of"
+    echo "# $(basename "$program") with &run n = $n, steps = $steps /, 1 thread, automatic divisions"
+    echo "# (set-up and output files in the samples too); the driver's own time table:"
+    awk '$1 == "time:" { printf "#   %s %s %s\n", $2, $3, $4 }' "$dir/run.log"
+    echo "# self time per function (dso, symbol), above 0.5 %"
+    echo "# $(machine_line "$env")"
+    perf report -i "$dir/perf.data" --no-children --sort dso,symbol --stdio --percent-limit 0.5 \
+      -g none 2>/dev/null | awk '/^#/ || !/%/ { next } { sub(/[ -]+$/, ""); sub(/^ +/, ""); print }'
+  } >"$out"
+  rm -rf "$dir/data" "$dir/perf.data"
+  say "wrote $out"
+}
+
+profile_section() {
+  local t0 set exe data out env
+  t0=$(now)
+  mkdir -p "$work/profile"
+  if ! command -v perf >/dev/null; then
+    say "perf is missing (Debian: linux-perf): no profiles"
+  else
+    for set in $profile_sets; do
+      exe=$(pairs_exe_of_set "$set")
+      data=$work/profile/$set.data out=$results/profile_$set.txt env=$work/profile/$set.env
+      unit_env "$env" ""
+      # bgrid alone: the reference run (1 thread, automatic divisions), repeated for 5 s.
+      if ! OMP_NUM_THREADS=1 perf record -q -e cpu-clock -F 999 -o "$data" -- "$exe" --set "$set" \
+        --methods none --budget 5 --max-reps 200 $( ((quick)) && echo --quick) \
+        >"$work/profile/$set.out" 2>"$work/profile/$set.log"; then
+        say "perf record failed on $set (log: $work/profile/$set.log): no profile of it"
+        continue
+      fi
+      {
+        echo "# profile of bgrid on $set: perf record -e cpu-clock -F 999 of"
+        echo "# $(basename "$exe") --set $set --methods none --budget 5: bgrid_find on 1 thread with"
+        echo "# the automatic divisions, repeated for about 5 s; the point set's construction, the"
+        echo "# pair count and the first touch of the arrays are in the samples too."
+        echo "# $(awk '/bgrid, 1 thread/ { sub(/^ *\[[^]]*\] */, ""); print; exit }' "$work/profile/$set.log")"
+        echo "# self time per function (dso, symbol), above 0.5 %"
+        echo "# $(machine_line "$env")"
+        perf report -i "$data" --no-children --sort dso,symbol --stdio --percent-limit 0.5 -g none \
+          2>/dev/null | awk '/^#/ || !/%/ { next } { sub(/[ -]+$/, ""); sub(/^ +/, ""); print }'
+      } >"$out"
+      rm -f "$data" "$data.old"
+      say "wrote $out"
+    done
+    profile_driver
+  fi
+  unit_done profile "$(awk -v a="$t0" -v b="$(now)" 'BEGIN { print b - a }')"
+}
+
+# ----------------------------------------------------------------------------------------------
+# summary.md: the main tables in Markdown, from whatever tables exist (summary.awk).
+
+write_summary() {
+  local inputs=() f
+  for f in pairs.txt paper_summary.txt; do
+    if [[ -f $results/$f ]]; then inputs+=("$results/$f"); fi
+  done
+  for f in "$results"/profile_*.txt; do
+    if [[ -f $f ]]; then inputs+=("$f"); fi
+  done
+  ((${#inputs[@]})) || return 0
+  awk -f "$script_dir/summary.awk" "${inputs[@]}" >"$results/summary.md"
+  say "wrote $results/summary.md"
+  # A full run into tests/bench/results/ also puts the digest into the README's results section.
+  if ((!quick)) && [[ $results == "$script_dir/results" ]]; then
+    awk -v digest="$results/summary.md" '
+      /<!-- bench-results:begin -->/ {
+        print
+        while ((getline line < digest) > 0) {
+          if (line ~ /^# /) continue
+          if (line ~ /^## /) line = "#" line
+          if (!started && line == "") continue
+          started = 1
+          print line
+        }
+        skip = 1
+        next
+      }
+      /<!-- bench-results:end -->/ { skip = 0 }
+      !skip' "$script_dir/README.md" >"$script_dir/README.md.new"
+    mv "$script_dir/README.md.new" "$script_dir/README.md"
+    say "wrote the results section of $script_dir/README.md"
+  fi
+}
+
+# ----------------------------------------------------------------------------------------------
 
 for s in "${sections[@]}"; do
   case "$s" in
-    pairs?d) pairs_section "${s:5:1}"; assemble_pairs ;;
-    shock_tube | cavity) paper_section "$s"; assemble_paper "$s" ;;
+    pairs?d) pairs_section "${s:5:1}"; assemble_pairs; write_summary ;;
+    shock_tube | cavity) paper_section "$s"; assemble_paper "$s"; write_summary ;;
     plots) plots_section ;;
+    profile) profile_section; write_summary ;;
   esac
 done
 say "done: took $(clock "$(elapsed)"), expected $(clock "$total_expected"); tables and figures in $results"

@@ -9,8 +9,8 @@ rows(f, scene, c, cond) = sprintf("< awk '$1 == \"%s\" && $2 == %s && (%s)' '%s'
 # cell(f, scene, c, cond, col): one column of the first such row.
 cell(f, scene, c, cond, col) = first(sprintf("awk '$1 == \"%s\" && $2 == %s && (%s) { print $%d; exit }' '%s'", scene, c, cond, col, f))
 timing(f, scene, c, cond) = text(sprintf("awk '$1 == \"%s\" && $2 == %s && (%s) { print $15; exit }' '%s'", scene, c, cond, f))
-# extrapolated(t): " (extrapolated)" for a timing other than "measured".
-note(t) = (t eq "measured" || t eq "") ? "" : (t[1:5] eq "model" ? " (model, N^2)" : " (per step)")
+# note(t): how direct_find's time was obtained, for the key: nothing when it ran in full.
+note(t) = (t eq "measured" || t eq "" || t[1:6] eq "median") ? "" : (t[1:5] eq "model" ? " (model, N^2)" : " (per step)")
 
 is_direct = "$4 == \"direct_find\""
 is_linklist = "$4 == \"link_list\""
@@ -26,7 +26,7 @@ do for [scene in "shock_tube cavity"] {
     if (scene eq "shock_tube") {
       set output sprintf("%s/shock_tube_divisions.png", results)
       set terminal push
-      if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) { set terminal pngcairo size 1500,560 } else { set terminal png size 1500,560 }
+      if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) { set terminal pngcairo size 1500,640 } else { set terminal png size 1500,640 }
       set multiplot layout 1, ncases title "Shock tube (Sod, 1-D): time against the divisions of the tube (cf. the paper's Figure 4)" font ",13"
       set xrange [1.4:370]
       set xtics (2, 4, 6, 8, 16, 32, 64, 128, 256)
@@ -34,7 +34,7 @@ do for [scene in "shock_tube cavity"] {
     } else {
       set output sprintf("%s/cavity_divisions.png", results)
       set terminal push
-      if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) { set terminal pngcairo size 1300,1000 } else { set terminal png size 1300,1000 }
+      if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) { set terminal pngcairo size 1300,1250 } else { set terminal png size 1300,1250 }
       set multiplot layout 2, (ncases + 1) / 2 title "Shear-driven cavity (2-D): time against the divisions per side (cf. the paper's Figure 6)" font ",13"
       set xrange [1.4:180]
       set xtics (2, 4, 8, 16, 32, 64, 128)
@@ -43,7 +43,10 @@ do for [scene in "shock_tube cavity"] {
     set logscale xy
     set format y "10^{%L}"
     set ylabel "time [s] (wall clock of the time integration)"
-    set key top right
+    # The key under each panel, so that it hides no curve; some room above the highest line.
+    set key outside below center horizontal maxcols 2 width -3
+    set autoscale yfix
+    set offsets 0, 0, graph 0.08, graph 0.05
     do for [i = 1:ncases] {
       c = word(cases, i)
       particles = cell(f, scene, c, "1", 3)

@@ -18,7 +18,7 @@ if (have_shock || have_cavity) {
   set logscale xy
   set format y "10^{%L}"
   set ylabel "bgrid time / direct\\_find time"
-  set key top left
+  set key bottom left
   do for [scene in "shock_tube cavity"] {
     f = sprintf("%s/%s.txt", results, scene)
     if (exists_file(f)) {
@@ -37,7 +37,10 @@ if (have_shock || have_cavity) {
         set xlabel "divisions per side"
         claim = 0.01
       }
-      set yrange [claim / 40:*]
+      # Down to the smallest ratio of the table (and at least a decade under the target).
+      lo = first(sprintf("awk '!/^#/ && $1 != \"scene\" && $4 == \"bgrid\" && $5 == 1 && $6 != \"auto\" { if ($12 + 0 > 0 && (m == \"\" || $12 + 0 < m)) m = $12 + 0; if ($13 + 0 > 0 && $13 + 0 < m) m = $13 + 0 } END { print m }' '%s'", f))
+      lo = (lo == lo && lo < claim / 40) ? lo / 2 : claim / 40
+      set yrange [lo:*]
       plot \
         for [i = 1:n] rows(f, word(cases, i), is_sweep) using 6:13 with linespoints pt 7 ps 1 lw 2 lc i \
           title sprintf("%s, whole run", scene eq "cavity" ? word(cases, i) . " x " . word(cases, i) : word(cases, i) . " particles"), \

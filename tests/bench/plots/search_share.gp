@@ -13,7 +13,7 @@ if (strlen(files) > 0) {
   # One line per case: its label and the share of each method (search_share.awk).
   table = sprintf("< awk -f '%s/search_share.awk' %s", system("dirname '" . ARG0 . "'"), files)
   set output sprintf("%s/search_share.png", results)
-  if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) { set terminal pngcairo size 1300,600 } else { set terminal png size 1300,600 }
+  if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) { set terminal pngcairo size 1300,640 } else { set terminal png size 1300,640 }
   set title "Share of the neighbour search in the whole run (the legacy\\_sph drivers)" font ",13"
   set style data histograms
   set style histogram clustered gap 1.5
@@ -22,10 +22,11 @@ if (strlen(files) > 0) {
   ncases = int(system(sprintf("awk -f '%s/search_share.awk' %s | wc -l", system("dirname '" . ARG0 . "'"), files)))
   set xrange [-0.6:ncases - 0.4]
   set yrange [0:100]
+  set ytics 0, 20, 100
   set ylabel "neighbour search / whole run [%]"
   set xtics rotate by -20 scale 0
   set grid noxtics ytics
-  set key top right
+  set key outside below center horizontal maxrows 1
   set datafile missing "-"
   plot table using 2:xtic(1) lc rgb c_direct title "direct\\_find", \
        "" using 3 lc rgb c_linklist title "link\\_list", \
