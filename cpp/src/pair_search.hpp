@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "bgrid/kernel.hpp"
 #include "candidate_filter.hpp"
@@ -203,14 +204,22 @@ struct WriteSink {
     if (stream) stream_fence();
   }
 
-  // The kernels of the first mw pairs of the batch, in groups of kLanes (see kernel_batch.hpp).
-  // Lanes past mw repeat the last pair, so that they
-  // perform only operations a real pair performs (made-up values could raise a floating-point
-  // exception of their own, e.g. q = 1/h overflowing q*q for a tiny h). With `room`, w and dwdx
-  // have space for whole groups; otherwise the last group goes through a local buffer.
+  // The kernels of the first mw pairs of the batch, in groups of L (see kernel_batch.hpp). Lanes
+  // past mw repeat the last pair, so that they perform only operations a real pair performs
+  // (made-up values could raise a floating-point exception of their own, e.g. q = 1/h
+  // overflowing q*q for a tiny h). With `room`, w and dwdx have space for whole groups;
+  // otherwise the last group goes through a local buffer.
   template <Isa I>
   inline void evaluate(Batch<Dim>& b, int mw, double* w, double* dwdx, bool room) const {
-    constexpr int L = kLanes;
+#if BGRID_X86_SIMD
+    constexpr bool kWide = I == Isa::kAvx512;
+    using Factors =
+        std::conditional_t<kWide, avx512::VecFactors<Dim, Kind, 8>, VecFactors<Dim, Kind, kLanes>>;
+#else
+    constexpr bool kWide = false;
+    using Factors = VecFactors<Dim, Kind, kLanes>;
+#endif
+    constexpr int L = kWide ? 8 : kLanes;
     static_assert(kBatchRoom % L == 0);
     if (mw <= 0) return;
     const int groups = (mw + L - 1) / L;
@@ -219,18 +228,26 @@ struct WriteSink {
       b.r2[e] = b.r2[mw - 1];
       if constexpr (!kUniform) b.hbar[e] = b.hbar[mw - 1];
     }
-    const VecFactors<Dim, Kind, L> fu(uniform_factors);
-    const int full = room ? groups : mw / L;
-    const double* dx[Dim];
-    int e = 0;
-    for (; e < full * L; e += L) {
+    const Factors fu(uniform_factors);
+    const auto group = [&](int e, double* wg, double* gg) {
+      const double* dx[Dim];
       for (int d = 0; d < Dim; ++d) dx[d] = b.dx[d] + e;
-      kernel_group<Dim, Kind, kUniform, L>(dx, b.r2 + e, b.hbar + e, fu, w + e, dwdx + e * Dim);
-    }
+#if BGRID_X86_SIMD
+      if constexpr (kWide) {
+        avx512::kernel_group<Dim, Kind, kUniform, 8>(dx, b.r2 + e, b.hbar + e, fu, wg, gg);
+      } else {
+        kernel_group<Dim, Kind, kUniform, kLanes>(dx, b.r2 + e, b.hbar + e, fu, wg, gg);
+      }
+#else
+      kernel_group<Dim, Kind, kUniform, kLanes>(dx, b.r2 + e, b.hbar + e, fu, wg, gg);
+#endif
+    };
+    const int full = room ? groups : mw / L;
+    int e = 0;
+    for (; e < full * L; e += L) group(e, w + e, dwdx + e * Dim);
     if (e < mw) {
       alignas(64) double wl[L], gl[Dim * L];
-      for (int d = 0; d < Dim; ++d) dx[d] = b.dx[d] + e;
-      kernel_group<Dim, Kind, kUniform, L>(dx, b.r2 + e, b.hbar + e, fu, wl, gl);
+      group(e, wl, gl);
       std::memcpy(w + e, wl, sizeof(double) * (mw - e));
       std::memcpy(dwdx + e * Dim, gl, sizeof(double) * (mw - e) * Dim);
     }
