@@ -1,6 +1,6 @@
 # Figures of the accuracy study, from the tables of run_study.sh (run in the results folder):
 #   gnuplot plots.gp
-set terminal pngcairo size 1100,480 font ",10"
+set terminal pngcairo size 1100,480 font ",10" noenhanced
 set key top right
 set grid
 set logscale xy
@@ -12,15 +12,15 @@ set multiplot layout 1,2 title "Sod shock tube (Liu & Liu, free ends), t = 0.2: 
 set xlabel "particles N"
 set ylabel "L1(rho)"
 sel(m, k, h) = (strcol(1) eq m && strcol(2) eq k && strcol(3) eq h)
-plot "tube_l1.dat" using (sel("direct","cubic","off") ? $5 : 1/0):11 with linespoints pt 4 title "direct\\_find", \
-     "" using (sel("linklist","cubic","off") ? $5 : 1/0):11 with linespoints pt 6 title "link\\_list", \
+plot "tube_l1.dat" using (sel("direct","cubic","off") ? $5 : 1/0):11 with linespoints pt 4 title "direct_find", \
+     "" using (sel("linklist","cubic","off") ? $5 : 1/0):11 with linespoints pt 6 title "link_list", \
      "" using (sel("bgrid","cubic","off") ? $5 : 1/0):11 with linespoints pt 7 ps 0.6 title "bgrid", \
      "" using (sel("bgrid","quintic","off") ? $5 : 1/0):11 with linespoints pt 8 title "bgrid, quintic", \
      "" using (sel("bgrid","cubic","on") ? $5 : 1/0):11 with linespoints pt 10 title "bgrid, art. heat", \
      [400:51200] 4.2/x title "slope -1" dt 2 lc rgb "gray"
 set xlabel "wall time of the run (s)"
-plot "tube_l1.dat" using (sel("direct","cubic","off") ? $8 : 1/0):11 with linespoints pt 4 title "direct\\_find", \
-     "" using (sel("linklist","cubic","off") ? $8 : 1/0):11 with linespoints pt 6 title "link\\_list", \
+plot "tube_l1.dat" using (sel("direct","cubic","off") ? $8 : 1/0):11 with linespoints pt 4 title "direct_find", \
+     "" using (sel("linklist","cubic","off") ? $8 : 1/0):11 with linespoints pt 6 title "link_list", \
      "" using (sel("bgrid","cubic","off") ? $8 : 1/0):11 with linespoints pt 7 ps 0.6 title "bgrid", \
      "" using (sel("bgrid","quintic","off") ? $8 : 1/0):11 with linespoints pt 8 title "bgrid, quintic", \
      "" using (sel("bgrid","cubic","on") ? $8 : 1/0):11 with linespoints pt 10 title "bgrid, art. heat"
@@ -32,19 +32,19 @@ set multiplot layout 1,2 title "Shear cavity, Re = 1: centreline velocity L1 aga
 set xlabel "particles per side n"
 set ylabel "L1(u, v) on the centrelines"
 selc(m) = (strcol(1) eq m)
-plot "cavity.dat" using (selc("direct") ? $2 : 1/0):12 with linespoints pt 4 title "direct\\_find", \
-     "" using (selc("linklist") ? $2 : 1/0):12 with linespoints pt 6 title "link\\_list", \
+plot "cavity.dat" using (selc("direct") ? $2 : 1/0):12 with linespoints pt 4 title "direct_find", \
+     "" using (selc("linklist") ? $2 : 1/0):12 with linespoints pt 6 title "link_list", \
      "" using (selc("bgrid") ? $2 : 1/0):12 with linespoints pt 7 ps 0.6 title "bgrid"
 set xlabel "wall time of the run (s)"
-plot "cavity.dat" using (selc("direct") ? $5 : 1/0):12 with linespoints pt 4 title "direct\\_find", \
-     "" using (selc("linklist") ? $5 : 1/0):12 with linespoints pt 6 title "link\\_list", \
+plot "cavity.dat" using (selc("direct") ? $5 : 1/0):12 with linespoints pt 4 title "direct_find", \
+     "" using (selc("linklist") ? $5 : 1/0):12 with linespoints pt 6 title "link_list", \
      "" using (selc("bgrid") ? $5 : 1/0):12 with linespoints pt 7 ps 0.6 title "bgrid"
 unset multiplot
 
 # ---- Shock-tube profiles over the exact solution ---------------------------------------------
 unset logscale
 set format y "%g"
-set terminal pngcairo size 1100,800 font ",10"
+set terminal pngcairo size 1100,800 font ",10" noenhanced
 set output "tube_profiles.png"
 set key top right
 set multiplot layout 2,2 title "Sod shock tube at t = 0.2 (bgrid, cubic spline): SPH particles over the exact solution with free ends"
@@ -62,23 +62,23 @@ unset multiplot
 unset xrange
 
 # ---- Cavity centreline profiles over the reference -------------------------------------------
-set terminal pngcairo size 1100,480 font ",10"
+set terminal pngcairo size 1100,480 font ",10" noenhanced
 set output "cavity_centrelines.png"
 set multiplot layout 1,2 title "Shear cavity, Re = 1, bgrid: time-averaged centreline velocities over the reference"
 set key top left
 set xlabel "u(L/2, y) / U"
 set ylabel "y / L"
 plot "cavity_reference.dat" using 2:1 with lines lw 1.5 lc rgb "black" title "reference", \
-     for [n in "20 30 40 60"] "cavity_centrelines_n".n.".dat" using 2:1 with points pt 7 ps 0.7 title "SPH ".n."^2"
+     for [n in "20 30 40 60"] "cavity_centrelines_n".n.".dat" using 2:1 with points pt 7 ps 0.7 title "SPH ".n." x ".n
 set xlabel "x / L"
 set ylabel "v(x, L/2) / U"
 set key top right
 plot "cavity_reference.dat" using 1:3 with lines lw 1.5 lc rgb "black" title "reference", \
-     for [n in "20 30 40 60"] "cavity_centrelines_n".n.".dat" using 1:4 with points pt 7 ps 0.7 title "SPH ".n."^2"
+     for [n in "20 30 40 60"] "cavity_centrelines_n".n.".dat" using 1:4 with points pt 7 ps 0.7 title "SPH ".n." x ".n
 unset multiplot
 
 # ---- Cavity velocity field --------------------------------------------------------------------
-set terminal pngcairo size 700,650 font ",10"
+set terminal pngcairo size 700,650 font ",10" noenhanced
 set output "cavity_field.png"
 set title "Shear cavity, Re = 1, 40 x 40 particles (bgrid), t = 0.5 s: velocity (arrows 0.05 L per U)"
 set size ratio -1
