@@ -2,7 +2,9 @@
 // names, and files that are short or malformed.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -34,6 +36,26 @@ TEST(ParticleFiles, ReadsOneDimension) {
   EXPECT_DOUBLE_EQ(p.v[1], -1.25);
   EXPECT_DOUBLE_EQ(p.rho[1], 0.25);
   EXPECT_DOUBLE_EQ(p.u[0], 2.5);
+}
+
+// ini_*.dat have no count line: the count is the number of records, and NaN or Inf as gfortran
+// writes them are read as such (the hard-case checks must see them).
+TEST(ParticleFiles, ReadsInitialFilesWithoutCount) {
+  const std::string dir = testing::TempDir() + "ini_case";
+  std::remove(dir.c_str());
+  ASSERT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
+  std::ofstream(dir + "/ini_xv.dat") << "     1  -.60000002E+00  0.00000000E+00\n"
+                                        "     2  0.75000003E-02             NaN\n";
+  std::ofstream(dir + "/ini_state.dat") << "     1  0.1E-02  0.1E+01  0.1E+01  0.25E+01\n"
+                                           "     2  0.1E-02  Infinity  0.1E+01  0.25E+01\n";
+  std::ofstream(dir + "/ini_other.dat") << "     1   1  0.15E-01\n     2   1  0.15E-01\n";
+  const accuracy::Particles p = accuracy::read_initial_particles(dir);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p.dim, 1);
+  EXPECT_TRUE(std::isnan(p.v[1]));
+  EXPECT_TRUE(std::isinf(p.rho[1]));
+  EXPECT_DOUBLE_EQ(p.h[1], 0.015);
+  EXPECT_EQ(p.type[0], 1);
 }
 
 TEST(ParticleFiles, ReadsTwoDimensionsAndOther) {
