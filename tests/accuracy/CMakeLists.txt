@@ -112,7 +112,8 @@ accuracy_check(accuracy.double_rarefaction_l1 hard.double_rarefaction
 
 # Coincident and nearly coincident particles (a particle halved into two at the same place or
 # 1e-8 h apart) through whole runs: stable, the book's particles as in the book to the files'
-# last digit, and bgrid's pairs those of direct_find (the files are identical).
+# last digits (measured: 8e-10 in the tube, 1e-8 in the cavity, of the largest value), and
+# bgrid's pairs those of direct_find (the files are identical).
 accuracy_run(hard.coincident_tube hard_coincident_tube_bgrid "steps = 40, guard = 0.01")
 accuracy_run(hard.coincident_tube_direct hard_coincident_tube_direct "steps = 40")
 accuracy_check(hard.coincident_tube.stable "hard.coincident_tube;hard.book_tube"
@@ -124,7 +125,7 @@ accuracy_run(hard.coincident_cavity hard_coincident_cavity_bgrid "steps = 200, g
 accuracy_run(hard.coincident_cavity_direct hard_coincident_cavity_direct "steps = 200")
 accuracy_check(hard.coincident_cavity.stable "hard.coincident_cavity;hard.book_cavity"
   ${check} --energy-drift 1e-3 --box 0 1e-3 --box-y 0 1e-3 --first 1600
-  --like ${hard_work}/hard.book_cavity 1e-6 ${hard_work}/hard.coincident_cavity)
+  --like ${hard_work}/hard.book_cavity 1e-7 ${hard_work}/hard.coincident_cavity)
 accuracy_same_files(hard.coincident_cavity.bgrid_equals_direct hard.coincident_cavity
   hard.coincident_cavity_direct "hard.coincident_cavity;hard.coincident_cavity_direct")
 
