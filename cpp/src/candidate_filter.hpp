@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "simd_isa.hpp"
 
@@ -95,7 +96,29 @@ inline void filter_generic(const FilterInput& in, std::int32_t i, const double* 
 
 #if BGRID_X86_SIMD
 
-/// Four candidates at a time: gathers, the test, and a compress through a shuffle table.
+/// The coordinates of four particles j, one vector per axis, from plain loads: a 4-lane gather
+/// costs several times the loads it replaces on AMD Zen cores (and no less on Intel ones). The
+/// lanes of a partial vector hold j = 0 (a valid particle); the caller blends them away.
+template <int Dim>
+BGRID_TARGET_AVX2 inline void load_coordinates_avx2(const double* x, const std::int32_t* js,
+                                                    __m256d* c) {
+  const double* x0 = x + static_cast<std::int64_t>(js[0]) * Dim;
+  const double* x1 = x + static_cast<std::int64_t>(js[1]) * Dim;
+  const double* x2 = x + static_cast<std::int64_t>(js[2]) * Dim;
+  const double* x3 = x + static_cast<std::int64_t>(js[3]) * Dim;
+  if constexpr (Dim == 1) {
+    c[0] = _mm256_set_pd(*x3, *x2, *x1, *x0);
+  } else {
+    // (x, y) of j0 and j2 in one register, of j1 and j3 in the other; unpacking gives x and y.
+    const __m256d even = _mm256_set_m128d(_mm_loadu_pd(x2), _mm_loadu_pd(x0));
+    const __m256d odd = _mm256_set_m128d(_mm_loadu_pd(x3), _mm_loadu_pd(x1));
+    c[0] = _mm256_unpacklo_pd(even, odd);
+    c[1] = _mm256_unpackhi_pd(even, odd);
+    if constexpr (Dim == 3) c[2] = _mm256_set_pd(x3[2], x2[2], x1[2], x0[2]);
+  }
+}
+
+/// Four candidates at a time: plain loads, the test, and a compress through a shuffle table.
 template <int Dim, bool kUniform, bool kStore = true>
 BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i, const double* xi,
                                           double hi, std::int64_t p, std::int64_t stop,
@@ -136,32 +159,40 @@ BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i,
   int m = b.m;
   // Full vectors, then one masked vector for the last 1..3 candidates. The lanes that are off
   // take x_i itself, so that they compute dx = 0: x_i - 0 could overflow when squared (under
-  // -ffpe-trap every lane's exceptions count).
+  // -ffpe-trap every lane's exceptions count). The full vectors skip the masks altogether.
   const __m128i lane = _mm_set_epi32(3, 2, 1, 0);
-  for (; p < stop; p += 4) {
-    const std::int64_t left = stop - p;
-    const __m128i live32 =
-        _mm_cmpgt_epi32(_mm_set1_epi32(left >= 4 ? 4 : static_cast<int>(left)), lane);
+  const auto step = [&](auto full, std::int64_t left) BGRID_TARGET_AVX2 {
+    constexpr bool kFull = decltype(full)::value;
+    __m128i live32 = _mm_set1_epi32(-1);
+    __m128i j;
+    if constexpr (kFull) {
+      (void)left;
+      j = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in.outer + p));
+    } else {
+      live32 = _mm_cmpgt_epi32(_mm_set1_epi32(static_cast<int>(left)), lane);
+      j = _mm_maskload_epi32(in.outer + p, live32);
+    }
     const __m256d live = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(live32));
-    const __m128i j = _mm_maskload_epi32(in.outer + p, live32);
-    __m256i idx = _mm256_cvtepi32_epi64(j);
-    if constexpr (Dim == 2) idx = _mm256_add_epi64(idx, idx);
-    if constexpr (Dim == 3) idx = _mm256_add_epi64(idx, _mm256_add_epi64(idx, idx));
     const __m256d zero = _mm256_setzero_pd();
+    alignas(16) std::int32_t js[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(js), j);
+    __m256d xj[Dim];
+    load_coordinates_avx2<Dim>(in.x, js, xj);
     __m256d d[Dim];
     for (int a = 0; a < Dim; ++a)
-      d[a] = _mm256_sub_pd(vxi[a], _mm256_mask_i64gather_pd(vxi[a], in.x + a, idx, live, 8));
+      d[a] = _mm256_sub_pd(vxi[a], kFull ? xj[a] : _mm256_blendv_pd(vxi[a], xj[a], live));
     __m256d r2 = _mm256_mul_pd(d[0], d[0]);
     for (int a = 1; a < Dim; ++a) r2 = _mm256_add_pd(r2, _mm256_mul_pd(d[a], d[a]));
     __m256d ok, hbar = zero;
     if constexpr (kUniform) {
       ok = _mm256_cmp_pd(r2, threshold, _CMP_LT_OQ);
     } else {
-      const __m256d hj = _mm256_mask_i32gather_pd(zero, in.h, j, live, 8);
+      __m256d hj = _mm256_set_pd(in.h[js[3]], in.h[js[2]], in.h[js[1]], in.h[js[0]]);
+      if constexpr (!kFull) hj = _mm256_and_pd(hj, live);
       hbar = _mm256_mul_pd(_mm256_add_pd(vhi, hj), half);
       ok = _mm256_cmp_pd(_mm256_sqrt_pd(r2), _mm256_mul_pd(scale, hbar), _CMP_LT_OQ);
     }
-    const int mask = _mm256_movemask_pd(_mm256_and_pd(ok, live));
+    const int mask = _mm256_movemask_pd(kFull ? ok : _mm256_and_pd(ok, live));
     if constexpr (kStore) {
       const __m128i packed = _mm_shuffle_epi8(
           _mm_add_epi32(j, one), _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress[mask])));
@@ -178,7 +209,9 @@ BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i,
                          _mm256_permutevar8x32_ps(_mm256_castpd_ps(hbar), perm));
     }
     m += __builtin_popcount(static_cast<unsigned>(mask));
-  }
+  };
+  for (; p + 4 <= stop; p += 4) step(std::true_type{}, 4);
+  if (p < stop) step(std::false_type{}, stop - p);
   b.m = m;
 }
 
