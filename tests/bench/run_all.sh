@@ -456,7 +456,8 @@ paper_unit() {
   fi
   key=$(unit_key "$unit")
   t0=$(now)
-  rm -f "$rec.key"
+  # A check of an earlier, shortened direct_find would be compared with this run's steps.
+  rm -f "$rec.key" "$rec.check"
   unit_env "$rec.env.tmp" "run limit $run_limit s"
   local dir=$work/paper/runs/${scene}_${n}_${method}_${div}_${threads}
   local per_step_pred="" full_pred="" prev_rec=""
