@@ -34,8 +34,8 @@ c-----------------------------------------------------------------------
      &     rho(maxn), p(maxn), u(maxn), hsml(maxn)
       integer maxsaves
       parameter (maxsaves = 100000)
-      integer nsaves, steps(maxsaves), i, d, k, unit
-      double precision times(maxsaves), pt(3)
+      integer nsaves, steps(maxsaves), k, unit
+      double precision times(maxsaves)
       character*20 name
       save nsaves, steps, times
       data nsaves /0/
@@ -62,18 +62,7 @@ c-----------------------------------------------------------------------
      &  '" NumberOfCells="', npart, '">'
 
       write(unit,'(a)') '<Points>'
-      write(unit,'(a)') '<DataArray type="Float64" '//
-     &  'NumberOfComponents="3" format="ascii">'
-      do i = 1, npart
-        do d = 1, 3
-          pt(d) = 0.d0
-        enddo
-        do d = 1, dim
-          pt(d) = x(d,i)
-        enddo
-        write(unit,100) (pt(d), d = 1, 3)
-      enddo
-      write(unit,'(a)') '</DataArray>'
+      call vtk_vector(unit, '', x, npart)
       write(unit,'(a)') '</Points>'
 
 c     One vertex (VTK cell type 1) per particle.
@@ -97,18 +86,7 @@ c     One vertex (VTK cell type 1) per particle.
       call vtk_scalar(unit, 'density', rho, npart)
       call vtk_scalar(unit, 'pressure', p, npart)
       call vtk_scalar(unit, 'internal_energy', u, npart)
-      write(unit,'(a)') '<DataArray type="Float64" Name="velocity" '//
-     &  'NumberOfComponents="3" format="ascii">'
-      do i = 1, npart
-        do d = 1, 3
-          pt(d) = 0.d0
-        enddo
-        do d = 1, dim
-          pt(d) = vx(d,i)
-        enddo
-        write(unit,100) (pt(d), d = 1, 3)
-      enddo
-      write(unit,'(a)') '</DataArray>'
+      call vtk_vector(unit, 'velocity', vx, npart)
       call vtk_scalar(unit, 'mass', mass, npart)
       call vtk_scalar(unit, 'smoothing_length', hsml, npart)
       write(unit,'(a)') '<DataArray type="Int32" Name="type" '//
@@ -136,7 +114,6 @@ c     The series, with every file written so far.
       write(unit,'(a)') '</VTKFile>'
       close(unit)
 
-100   format(3(1x,es16.8e3))
 101   format(10(1x,i0))
 102   format('<DataSet timestep="',es15.8e3,'" group="" part="0" ',
      &       'file="sph_',i8.8,'.vtu"/>')
@@ -159,4 +136,38 @@ c-----------------------------------------------------------------------
       write(unit,100) (a(k), k = 1, npart)
       write(unit,'(a)') '</DataArray>'
 100   format(6(1x,es16.8e3))
+      end
+
+c-----------------------------------------------------------------------
+      subroutine vtk_vector(unit, name, a, npart)
+c-----------------------------------------------------------------------
+c     One Float64 point array of 3 components (zeros beyond dim), one
+c     point per line; without a name for the Points of the .vtu.
+c-----------------------------------------------------------------------
+      implicit none
+      include 'param.inc'
+      integer unit, npart
+      character*(*) name
+      double precision a(dim,maxn)
+      integer i, d
+      double precision pt(3)
+
+      if (len(name).eq.0) then
+        write(unit,'(a)') '<DataArray type="Float64" '//
+     &    'NumberOfComponents="3" format="ascii">'
+      else
+        write(unit,'(a)') '<DataArray type="Float64" Name="'//name//
+     &    '" NumberOfComponents="3" format="ascii">'
+      endif
+      do i = 1, npart
+        do d = 1, 3
+          pt(d) = 0.d0
+        enddo
+        do d = 1, dim
+          pt(d) = a(d,i)
+        enddo
+        write(unit,100) (pt(d), d = 1, 3)
+      enddo
+      write(unit,'(a)') '</DataArray>'
+100   format(3(1x,es16.8e3))
       end
