@@ -21,23 +21,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "command_line.hpp"
 #include "particle_files.hpp"
 
 namespace {
-
-[[noreturn]] void usage(const std::string& why) {
-  std::cerr << "accuracy_cavity_error: " << why << "\n"
-            << "usage: accuracy_cavity_error --reference F [--side L] [--lid U] [--virtual XV]"
-               " [--profile F] [--field F] [--max-l1 B] XV...\n";
-  std::exit(2);
-}
 
 constexpr int kSamples = 19;
 
@@ -107,33 +100,31 @@ int main(int argc, char** argv) {
   std::string reference, virtual_file, profile_out, field_out;
   double side = 1e-3, lid = 1e-3, max_l1 = -1.0;
   std::vector<std::string> files;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto next = [&]() -> std::string {
-      if (k + 1 >= argc) usage(a + " needs a value");
-      return argv[++k];
-    };
-    if (a == "--reference") {
-      reference = next();
-    } else if (a == "--side") {
-      side = std::atof(next().c_str());
-    } else if (a == "--lid") {
-      lid = std::atof(next().c_str());
-    } else if (a == "--virtual") {
-      virtual_file = next();
-    } else if (a == "--profile") {
-      profile_out = next();
-    } else if (a == "--field") {
-      field_out = next();
-    } else if (a == "--max-l1") {
-      max_l1 = std::atof(next().c_str());
-    } else if (!a.empty() && a[0] == '-') {
-      usage("unknown option " + a);
+  accuracy::CommandLine cl(argc, argv, "accuracy_cavity_error",
+                           "accuracy_cavity_error --reference F [--side L] [--lid U] [--virtual XV]"
+                           " [--profile F] [--field F] [--max-l1 B] XV...");
+  while (cl.next()) {
+    if (cl.is("--reference")) {
+      reference = cl.value();
+    } else if (cl.is("--side")) {
+      side = cl.number();
+    } else if (cl.is("--lid")) {
+      lid = cl.number();
+    } else if (cl.is("--virtual")) {
+      virtual_file = cl.value();
+    } else if (cl.is("--profile")) {
+      profile_out = cl.value();
+    } else if (cl.is("--field")) {
+      field_out = cl.value();
+    } else if (cl.is("--max-l1")) {
+      max_l1 = cl.number();
+    } else if (cl.is_option()) {
+      cl.fail("unknown option " + cl.arg());
     } else {
-      files.push_back(a);
+      files.push_back(cl.arg());
     }
   }
-  if (reference.empty() || files.empty()) usage("a reference and at least one snapshot");
+  if (reference.empty() || files.empty()) cl.fail("a reference and at least one snapshot");
   try {
     const Profile ref = read_profile(reference);
     accuracy::Particles walls;

@@ -18,7 +18,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -27,15 +26,9 @@
 #include <vector>
 
 #include "cavity_reference.hpp"
+#include "command_line.hpp"
 
 namespace {
-
-[[noreturn]] void usage(const std::string& why) {
-  std::cerr << "accuracy_cavity_reference: " << why << "\n"
-            << "usage: accuracy_cavity_reference [--re RE] [--grids N1,N2,N3] [--profiles F]"
-               " [--check]\n";
-  std::exit(2);
-}
 
 constexpr int kSamples = 19;  // s = k / 20
 
@@ -68,26 +61,29 @@ int main(int argc, char** argv) {
   std::vector<int> grids = {80, 160, 320};
   std::string profiles;
   bool check = false;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    if (a == "--re" && k + 1 < argc) {
-      re = std::atof(argv[++k]);
-    } else if (a == "--grids" && k + 1 < argc) {
+  accuracy::CommandLine cl(argc, argv, "accuracy_cavity_reference",
+                           "accuracy_cavity_reference [--re RE] [--grids N1,N2,N3] [--profiles F]"
+                           " [--check]");
+  while (cl.next()) {
+    if (cl.is("--re")) {
+      re = cl.number();
+    } else if (cl.is("--grids")) {
       grids.clear();
-      std::stringstream list(argv[++k]);
+      std::stringstream list(cl.value());
       std::string item;
-      while (std::getline(list, item, ',')) grids.push_back(std::atoi(item.c_str()));
-    } else if (a == "--profiles" && k + 1 < argc) {
-      profiles = argv[++k];
-    } else if (a == "--check") {
+      while (std::getline(list, item, ','))
+        grids.push_back(static_cast<int>(cl.parse_number(item)));
+    } else if (cl.is("--profiles")) {
+      profiles = cl.value();
+    } else if (cl.is("--check")) {
       check = true;
     } else {
-      usage("unknown argument " + a);
+      cl.fail("unknown argument " + cl.arg());
     }
   }
   if (grids.size() != 3 || grids[1] != 2 * grids[0] || grids[2] != 2 * grids[1] || grids[0] < 20 ||
       grids[0] % 20 != 0) {
-    usage("--grids takes three grids N, 2N, 4N with N a multiple of 20");
+    cl.fail("--grids takes three grids N, 2N, 4N with N a multiple of 20");
   }
   try {
     std::vector<std::unique_ptr<accuracy::CavitySolution>> s;

@@ -25,30 +25,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "command_line.hpp"
 #include "particle_files.hpp"
 
 namespace {
-
-[[noreturn]] void usage(const std::string& why) {
-  std::cerr << "accuracy_check_run: " << why << "\n"
-            << "usage: accuracy_check_run [--snapshots F...] [--momentum TOL] [--energy-drift B]"
-               " [--all-saves] [--max-speed S] [--box A B] [--box-y C D] [--first N] [--like DIR2 "
-               "TOL] DIR\n";
-  std::exit(2);
-}
-
-double number(const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0') usage("not a number: " + text);
-  return v;
-}
 
 int failures = 0;
 
@@ -113,46 +98,42 @@ int main(int argc, char** argv) {
   double like_tol = 0.0;
   long first = -1;
   bool all_saves = false;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto next = [&]() -> std::string {
-      if (k + 1 >= argc) usage(a + " needs a value");
-      return argv[++k];
-    };
-    if (a == "--all-saves") {
+  accuracy::CommandLine cl(
+      argc, argv, "accuracy_check_run",
+      "accuracy_check_run [--snapshots F...] [--momentum TOL] [--energy-drift B]"
+      " [--all-saves] [--max-speed S] [--box A B] [--box-y C D] [--first N]"
+      " [--like DIR2 TOL] DIR");
+  while (cl.next()) {
+    if (cl.is("--all-saves")) {
       all_saves = true;
-    } else if (a == "--snapshots") {
-      while (k + 1 < argc && argv[k + 1][0] != '-') snapshots.push_back(argv[++k]);
-    } else if (a == "--momentum") {
-      momentum_tol = number(next());
-    } else if (a == "--energy-drift") {
-      drift_bound = number(next());
-    } else if (a == "--max-speed") {
-      max_speed = number(next());
-    } else if (a == "--box") {
+    } else if (cl.is("--snapshots")) {
+      while (cl.value_follows()) snapshots.push_back(cl.value());
+    } else if (cl.is("--momentum")) {
+      momentum_tol = cl.number();
+    } else if (cl.is("--energy-drift")) {
+      drift_bound = cl.number();
+    } else if (cl.is("--max-speed")) {
+      max_speed = cl.number();
+    } else if (cl.is("--box")) {
       box.resize(std::max<std::size_t>(box.size(), 2), 0.0);
-      box[0] = number(next());
-      box[1] = number(next());
+      box[0] = cl.number();
+      box[1] = cl.number();
       has_box[0] = true;
-    } else if (a == "--box-y") {
+    } else if (cl.is("--box-y")) {
       box.resize(4, 0.0);
-      box[2] = number(next());
-      box[3] = number(next());
+      box[2] = cl.number();
+      box[3] = cl.number();
       has_box[1] = true;
-    } else if (a == "--like") {
-      like = next();
-      like_tol = number(next());
-    } else if (a == "--first") {
-      first = static_cast<long>(number(next()));
-    } else if (!a.empty() && a[0] == '-') {
-      usage("unknown option " + a);
-    } else if (dir.empty()) {
-      dir = a;
+    } else if (cl.is("--like")) {
+      like = cl.value();
+      like_tol = cl.number();
+    } else if (cl.is("--first")) {
+      first = static_cast<long>(cl.number());
     } else {
-      usage("one folder only");
+      cl.positional(dir);
     }
   }
-  if (dir.empty()) usage("no folder");
+  if (dir.empty()) cl.fail("no folder");
   try {
     if (all_saves) {
       std::vector<std::string> found;

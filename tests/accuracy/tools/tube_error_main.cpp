@@ -15,30 +15,16 @@
 //
 // Prints one line per window: its name, bounds and particle count, and the L1 norms.
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
 #include <string>
 
+#include "command_line.hpp"
 #include "tube_error.hpp"
 
 namespace {
-
-[[noreturn]] void usage(const std::string& why) {
-  std::cerr << "accuracy_tube_error: " << why << "\n"
-            << "usage: accuracy_tube_error [--case sod|strong|123] --time T [--dt DT]"
-               " [--window A B] [--max rho=B,...] [--profile F] [--exact F] DIR\n";
-  std::exit(2);
-}
-
-double number(const char* text) {
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0') usage(std::string("not a number: ") + text);
-  return v;
-}
 
 void print(const accuracy::WindowError& w) {
   std::printf(
@@ -53,38 +39,32 @@ int main(int argc, char** argv) {
   std::string name = "sod", dir, profile, exact, bounds;
   double t = -1.0, dt = 0.0, lo = 0.0, hi = 0.0;
   bool window = false;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto next = [&]() -> const char* {
-      if (k + 1 >= argc) usage(a + " needs a value");
-      return argv[++k];
-    };
-    if (a == "--case") {
-      name = next();
-    } else if (a == "--time") {
-      t = number(next());
-    } else if (a == "--dt") {
-      dt = number(next());
-    } else if (a == "--window") {
-      lo = number(next());
-      hi = number(next());
+  accuracy::CommandLine cl(argc, argv, "accuracy_tube_error",
+                           "accuracy_tube_error [--case sod|strong|123] --time T [--dt DT]"
+                           " [--window A B] [--max rho=B,...] [--profile F] [--exact F] DIR");
+  while (cl.next()) {
+    if (cl.is("--case")) {
+      name = cl.value();
+    } else if (cl.is("--time")) {
+      t = cl.number();
+    } else if (cl.is("--dt")) {
+      dt = cl.number();
+    } else if (cl.is("--window")) {
+      lo = cl.number();
+      hi = cl.number();
       window = true;
-    } else if (a == "--max") {
-      bounds = next();
-    } else if (a == "--profile") {
-      profile = next();
-    } else if (a == "--exact") {
-      exact = next();
-    } else if (!a.empty() && a[0] == '-') {
-      usage("unknown option " + a);
-    } else if (dir.empty()) {
-      dir = a;
+    } else if (cl.is("--max")) {
+      bounds = cl.value();
+    } else if (cl.is("--profile")) {
+      profile = cl.value();
+    } else if (cl.is("--exact")) {
+      exact = cl.value();
     } else {
-      usage("one folder only");
+      cl.positional(dir);
     }
   }
-  if (dir.empty()) usage("no folder");
-  if (!(t > 0.0)) usage("--time must be given and positive");
+  if (dir.empty()) cl.fail("no folder");
+  if (!(t > 0.0)) cl.fail("--time must be given and positive");
   try {
     const accuracy::FreeEndTube tube = accuracy::tube_case(name);
     if (t > tube.valid_until()) {
@@ -141,13 +121,13 @@ int main(int argc, char** argv) {
     std::string item;
     while (std::getline(list, item, ',')) {
       const std::size_t eq = item.find('=');
-      if (eq == std::string::npos) usage("--max takes q=bound,...");
+      if (eq == std::string::npos) cl.fail("--max takes q=bound,...");
       const std::string q = item.substr(0, eq);
-      const double bound = number(item.c_str() + eq + 1);
+      const double bound = cl.parse_number(item.substr(eq + 1));
       const std::map<std::string, double> values = {
           {"rho", all.rho}, {"p", all.p}, {"v", all.v}, {"e", all.e}};
       const auto found = values.find(q);
-      if (found == values.end()) usage("--max: no quantity " + q);
+      if (found == values.end()) cl.fail("--max: no quantity " + q);
       const bool ok = found->second <= bound;
       std::printf("bound L1 %s %.6e <= %.6e: %s\n", q.c_str(), found->second, bound,
                   ok ? "ok" : "FAILED");
