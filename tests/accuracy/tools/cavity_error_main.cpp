@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   std::string reference, virtual_file, profile_out, field_out;
   double side = 1e-3, lid = 1e-3, max_l1 = -1.0;
   std::vector<std::string> files;
-  accuracy::CommandLine cl(argc, argv, "accuracy_cavity_error",
+  accuracy::CommandLine cl(argc, argv,
                            "accuracy_cavity_error --reference F [--side L] [--lid U] [--virtual XV]"
                            " [--profile F] [--field F] [--max-l1 B] XV...");
   while (cl.next()) {

@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   std::vector<int> grids = {80, 160, 320};
   std::string profiles;
   bool check = false;
-  accuracy::CommandLine cl(argc, argv, "accuracy_cavity_reference",
+  accuracy::CommandLine cl(argc, argv,
                            "accuracy_cavity_reference [--re RE] [--grids N1,N2,N3] [--profiles F]"
                            " [--check]");
   while (cl.next()) {

@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
   long first = -1;
   bool all_saves = false;
   accuracy::CommandLine cl(
-      argc, argv, "accuracy_check_run",
+      argc, argv,
       "accuracy_check_run [--snapshots F...] [--momentum TOL] [--energy-drift B]"
       " [--all-saves] [--max-speed S] [--box A B] [--box-y C D] [--first N]"
       " [--like DIR2 TOL] DIR");

@@ -6,15 +6,19 @@
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <utility>
 
 namespace accuracy {
 
 /// Walks argv once: `while (cl.next()) { if (cl.is("--x")) v = cl.number(); ... }`.
 class CommandLine {
  public:
-  /// `tool` names the program in messages; `usage` is its one-line synopsis.
-  CommandLine(int argc, char** argv, std::string tool, std::string usage)
-      : argc_(argc), argv_(argv), tool_(std::move(tool)), usage_(std::move(usage)) {}
+  /// `usage` is the one-line synopsis; its first word, the program, starts every message.
+  CommandLine(int argc, char** argv, std::string usage)
+      : argc_(argc),
+        argv_(argv),
+        tool_(usage.substr(0, usage.find(' '))),
+        usage_(std::move(usage)) {}
 
   /// Moves to the next argument; false after the last one.
   bool next() {

@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   std::string name = "sod", dir, profile, exact, bounds;
   double t = -1.0, dt = 0.0, lo = 0.0, hi = 0.0;
   bool window = false;
-  accuracy::CommandLine cl(argc, argv, "accuracy_tube_error",
+  accuracy::CommandLine cl(argc, argv,
                            "accuracy_tube_error [--case sod|strong|123] --time T [--dt DT]"
                            " [--window A B] [--max rho=B,...] [--profile F] [--exact F] DIR");
   while (cl.next()) {
