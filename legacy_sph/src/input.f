@@ -173,8 +173,8 @@ c     expands into vacuum, whose front moves at no more than
 c     2c/(gamma-1) = 5.92 (left state, adiabatic c); SPH's end particles
 c     are slower.  The margin lets the gas travel at 7 for the planned
 c     run time: the namelist's steps, or else (steps read from stdin,
-c     unknown here) 100 steps, 2.5 times the book run.  A longer run
-c     with link_list stops with "Particle out of range".
+c     unknown here) 100 steps, 2.5 times the book run; geom_reach
+c     widens them for a longer segment read from standard input.
       if (run_asksteps) then
         tend = 100*run_dt
       else
@@ -294,5 +294,39 @@ c-----------------------------------------------------------------------
         if (w.lt.0.d0) w = geo_max(d) - geo_min(d)
         geo_min(d) = geo_min(d) - w
         geo_max(d) = geo_max(d) + w
+      enddo
+      end
+
+c-----------------------------------------------------------------------
+      subroutine geom_reach(ntotal, x, hsml, nsteps, dt)
+c-----------------------------------------------------------------------
+c     Before each run segment of the shock tube: widen the link_list
+c     grid limits, where they fall short, to hold the gas for nsteps
+c     more steps from where it is now (the margin of shock_tube).  The
+c     limits set for the book's run and for a namelist's steps already
+c     do, so those runs keep their grid; a longer segment read from
+c     standard input gets the room it needs instead of "Particle out
+c     of range".  The cavity's walls hold its particles: no change.
+c-----------------------------------------------------------------------
+      implicit none
+      include 'param.inc'
+      include 'geom.inc'
+      integer ntotal, nsteps
+      double precision x(dim,maxn), hsml(maxn), dt
+      double precision tend, w, lo, hi
+      integer i, d
+
+      if (.not.shocktube .or. ntotal.lt.1) return
+      tend = nsteps*dt
+      w = 7.d0*tend + 4.d0*hsml(1)
+      do d = 1, dim
+        lo = x(d,1)
+        hi = x(d,1)
+        do i = 2, ntotal
+          lo = min(lo, x(d,i))
+          hi = max(hi, x(d,i))
+        enddo
+        geo_min(d) = min(geo_min(d), lo - w)
+        geo_max(d) = max(geo_max(d), hi + w)
       enddo
       end

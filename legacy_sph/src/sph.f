@@ -60,6 +60,7 @@ c-----------------------------------------------------------------------
       else
         maxtimestep = run_steps
       endif
+      call geom_reach(ntotal, x, hsml, maxtimestep, dt)
 
       call time_integration(x, vx, mass, rho, p, u, c, s, e, itype,
      &     hsml, ntotal, maxtimestep, dt)
