@@ -211,10 +211,18 @@ c-----------------------------------------------------------------------
       implicit none
       character*(*) dir
       logical there
+      integer ios
 
-      inquire(file=trim(dir)//'/.', exist=there)
+      inquire(file=trim(dir), exist=there)
       if (.not.there) then
-        call execute_command_line('mkdir -p '//trim(dir))
+c       mkdir's own complaint is silenced: the one line is ours.
+        call execute_command_line('mkdir -p '//trim(dir)//
+     &                            ' 2>/dev/null', exitstat=ios)
+        inquire(file=trim(dir)//'/.', exist=there)
+        if (.not.there) then
+          call run_fail('output directory '//trim(dir)//
+     &                  ' cannot be created')
+        endif
       endif
       call run_dir_check(dir)
       end
@@ -231,6 +239,11 @@ c-----------------------------------------------------------------------
 
       inquire(file=trim(dir)//'/.', exist=there)
       if (.not.there) then
+        inquire(file=trim(dir), exist=there)
+        if (there) then
+          call run_fail('output directory '//trim(dir)//
+     &                  ' is not a directory')
+        endif
         call run_fail('output directory '//trim(dir)//
      &                ' does not exist')
       endif
