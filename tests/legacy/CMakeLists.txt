@@ -20,7 +20,7 @@ set(vp_files ${LEGACY_VP_FILES})
 # The options go into a small CMake file, so that lists and regular expressions need no quoting.
 function(legacy_case name)
   cmake_parse_arguments(PARSE_ARGV 1 a "EXPECT_FAIL"
-    "PROGRAM;PREFIX;OUTDIR;SAME_AS;DIFFER_FROM;CLOSE_TO;RTOL;ATOL;TIMEOUT"
+    "PROGRAM;PREFIX;OUTDIR;SAME_AS;DIFFER_FROM;CLOSE_TO;RTOL;ATOL;TIMEOUT;SAME_SCREEN_AS"
     "INPUT;NAMELIST;ARGS;EXPECT_REGEX;REJECT_REGEX;FILES;CHECK;LINES_REGEX;ENVIRONMENT")
   if(NOT a_PREFIX)
     set(a_PREFIX legacy)
@@ -36,7 +36,7 @@ function(legacy_case name)
     string(APPEND content "set(EXPECT_FAIL ON)\n")
   endif()
   foreach(var OUTDIR SAME_AS DIFFER_FROM CLOSE_TO RTOL ATOL INPUT NAMELIST ARGS EXPECT_REGEX FILES
-              CHECK LINES_REGEX)
+              CHECK LINES_REGEX SAME_SCREEN_AS)
     if(DEFINED a_${var})
       string(APPEND content "set(${var} [==[${a_${var}}]==])\n")
     endif()
@@ -112,6 +112,17 @@ legacy_case(shear_cavity.linklist.book PROGRAM shear_cavity_linklist INPUT 500 0
                ${book_step100_regex}
   FILES ${book_files} ${vp_files} CLOSE_TO ${golden}/shear_cavity RTOL 1e-6 ATOL 1e-15)
 
+# A stdin run longer than the 100 steps the tube's link_list grid is first sized for: the grid
+# grows before the segment (geom_reach), so the gas never leaves it; direct_find is the oracle.
+legacy_case(shock_tube.direct.long PROGRAM shock_tube_direct INPUT 400 0
+  FILES f_xv.dat f_state.dat)
+legacy_case(shock_tube.linklist.long PROGRAM shock_tube_linklist INPUT 400 0
+  REJECT_REGEX "out of range"
+  FILES f_xv.dat f_state.dat CLOSE_TO ${CMAKE_CURRENT_BINARY_DIR}/work/shock_tube.direct.long/data
+  RTOL 1e-6 ATOL 1e-12)
+set_tests_properties(legacy.shock_tube.linklist.long PROPERTIES
+  DEPENDS legacy.shock_tube.direct.long)
+
 # "Run more" continues the step count, the clock and the leap-frog: 20 + 20 steps equal 40.
 legacy_case(shock_tube.run_more_continues PROGRAM shock_tube_direct INPUT 20 1 20 0
   EXPECT_REGEX "Are you going to run more"
@@ -125,8 +136,8 @@ legacy_case(pairs.shock_tube.scaled PROGRAM legacy_pair_agreement_shock_tube
   NAMELIST "&run n = 1000, dt = 0.00015, steps = 100, output_dir = '@WORKDIR@' /"
   OUTDIR @WORKDIR@ EXPECT_REGEX "pair sets agree at all 101 searches")
 legacy_case(pairs.shear_cavity.book PROGRAM legacy_pair_agreement_shear_cavity
-  NAMELIST "&run steps = 100, output_dir = '@WORKDIR@' /" OUTDIR @WORKDIR@
-  EXPECT_REGEX "step 1: [0-9]+ pairs" "step 100: 12094 pairs" "pair sets agree at all 101 searches")
+  NAMELIST "&run steps = 500, output_dir = '@WORKDIR@' /" OUTDIR @WORKDIR@
+  EXPECT_REGEX "step 1: 9026 pairs" "step 100: 12094 pairs" "pair sets agree at all 501 searches")
 legacy_case(pairs.shear_cavity.scaled PROGRAM legacy_pair_agreement_shear_cavity
   NAMELIST "&run n = 50, steps = 20, output_dir = '@WORKDIR@' /" OUTDIR @WORKDIR@
   EXPECT_REGEX "pair sets agree at all 21 searches")
@@ -203,6 +214,8 @@ legacy_bad(missing_output_dir shock_tube_direct "&run steps = 1, output_dir = 'n
   "output directory no/such/dir does not exist")
 legacy_bad(unwritable_output_dir shock_tube_direct "&run steps = 1, output_dir = '/proc' /"
   "output directory /proc is not writable")
+legacy_bad(output_dir_is_a_file shock_tube_direct "&run steps = 1, output_dir = 'run.nml' /"
+  "output directory run.nml is not a directory")
 legacy_bad(unknown_key shock_tube_direct "&run n = 400, colour = 3 /"
   "namelist file run.nml: .*colour")
 legacy_bad(wrong_type shock_tube_direct "&run n = 'many' /" "namelist file run.nml: ")
