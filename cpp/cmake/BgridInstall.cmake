@@ -26,7 +26,9 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/cpp/include/bgrid
 install(FILES ${PROJECT_BINARY_DIR}/cpp/include/bgrid/version.h
               ${PROJECT_SOURCE_DIR}/fortran/bgrid.fi
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bgrid)
-install(FILES ${BGRID_FORTRAN_MODULE_DIR}/bgrid.mod DESTINATION ${BGRID_FORTRAN_MODULE_INSTALL_DIR})
+# bgrid.fi also beside bgrid.mod, so that one -I serves both forms.
+install(FILES ${BGRID_FORTRAN_MODULE_DIR}/bgrid.mod ${PROJECT_SOURCE_DIR}/fortran/bgrid.fi
+  DESTINATION ${BGRID_FORTRAN_MODULE_INSTALL_DIR})
 install(DIRECTORY ${BGRID_DROPIN_DIR}/ DESTINATION ${BGRID_DROPIN_INSTALL_DIR}
   FILES_MATCHING PATTERN "*.f")
 
