@@ -27,10 +27,11 @@ bgrid_fortran_test(test_module_lifecycle)
 # Without stat, a failure stops the program with the library's message.
 add_executable(test_module_error_stop test_module_error_stop.f90)
 target_link_libraries(test_module_error_stop PRIVATE bgrid_fortran bgrid_warnings)
-add_test(NAME fortran.test_module_error_stop COMMAND test_module_error_stop)
-set_tests_properties(fortran.test_module_error_stop PROPERTIES
-  PASS_REGULAR_EXPRESSION "bgrid: particle 3: x\\(1\\) is NaN"
-  FAIL_REGULAR_EXPRESSION "NOT STOPPED")
+add_test(NAME fortran.test_module_error_stop
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:test_module_error_stop>
+          "-DREGEX=bgrid: particle 3: x\\(1\\) is NaN"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error_stop.cmake)
+set_tests_properties(fortran.test_module_error_stop PROPERTIES FAIL_REGULAR_EXPRESSION "NOT STOPPED")
 
 # Creating and destroying finders many times leaks nothing (valgrind, definite and indirect
 # leaks; the OpenMP runtime's thread pool is reachable, not lost).
@@ -40,7 +41,12 @@ if(BGRID_VALGRIND)
     COMMAND ${BGRID_VALGRIND} --error-exitcode=1 --leak-check=full
             --errors-for-leak-kinds=definite,indirect $<TARGET_FILE:test_module_lifecycle>)
 else()
-  message(WARNING "valgrind (Debian package valgrind) not found: the leak test is not registered")
+  # The test is still there, and fails, so that a run without valgrind cannot pass unseen.
+  message(WARNING "valgrind (Debian package valgrind) not found: the leak test will fail")
+  add_test(NAME fortran.test_module_lifecycle_valgrind
+    COMMAND ${CMAKE_COMMAND} -E echo "valgrind not found: apt-get install -y valgrind")
+  set_tests_properties(fortran.test_module_lifecycle_valgrind PROPERTIES
+    FAIL_REGULAR_EXPRESSION "valgrind not found")
 endif()
 
 # module bgrid against the C API, from GoogleTest.
