@@ -108,8 +108,31 @@ foreach(lib bgrid_direct bgrid_linklist)
     NAMELIST "&run steps = 40, output_dir = '@WORKDIR@' /" OUTDIR @WORKDIR@
     EXPECT_REGEX "step 1: 4935 pairs" "pair sets agree at all 41 searches")
   dropin_case(pairs.shear_cavity.${lib} PROGRAM dropin_pairs_shear_cavity_${lib}
-    NAMELIST "&run steps = 100, output_dir = '@WORKDIR@' /" OUTDIR @WORKDIR@
-    EXPECT_REGEX "step 100: 12094 pairs" "pair sets agree at all 101 searches")
+    NAMELIST "&run steps = 500, output_dir = '@WORKDIR@' /" OUTDIR @WORKDIR@
+    EXPECT_REGEX "step 1: 9026 pairs" "step 100: 12094 pairs" "pair sets agree at all 501 searches")
+endforeach()
+
+# ---- Screen output: the statistics blocks, the step headers, the monitored particle ----------
+# The drop-in prints what the legacy direct_find prints, line for line (the clock aside): the book
+# cavity (statistics at steps 100 to 500) and scaled runs whose searches print at step 100 and 200.
+set(screen_tube_nml "&run n = 1000, dt = 0.00015, steps = 200 /")
+set(screen_cavity_nml "&run n = 60, steps = 200 /")
+dropin_reference(shear_cavity.direct.book_screen screen_cavity_book PROGRAM shear_cavity_direct
+  INPUT 500 0 EXPECT_REGEX "Total pairs : +12094")
+dropin_reference(shock_tube.direct.scaled_screen screen_tube PROGRAM shock_tube_direct
+  NAMELIST ${screen_tube_nml} EXPECT_REGEX "Total pairs :")
+dropin_reference(shear_cavity.direct.scaled_screen screen_cavity PROGRAM shear_cavity_direct
+  NAMELIST ${screen_cavity_nml} EXPECT_REGEX "Total pairs :")
+foreach(variant bgrid bgrid_own_kernel)
+  dropin_case(shear_cavity.${variant}.book_screen PROGRAM shear_cavity_${variant} INPUT 500 0
+    SAME_SCREEN_AS ${work}/shear_cavity.direct.book_screen)
+  dropin_requires(shear_cavity.${variant}.book_screen screen_cavity_book)
+  dropin_case(shock_tube.${variant}.scaled_screen PROGRAM shock_tube_${variant}
+    NAMELIST ${screen_tube_nml} SAME_SCREEN_AS ${work}/shock_tube.direct.scaled_screen)
+  dropin_requires(shock_tube.${variant}.scaled_screen screen_tube)
+  dropin_case(shear_cavity.${variant}.scaled_screen PROGRAM shear_cavity_${variant}
+    NAMELIST ${screen_cavity_nml} SAME_SCREEN_AS ${work}/shear_cavity.direct.scaled_screen)
+  dropin_requires(shear_cavity.${variant}.scaled_screen screen_cavity)
 endforeach()
 
 # ---- Divisions from the environment: any value gives the same files ---------------------------

@@ -19,6 +19,9 @@
 #                    which must exit with status 0
 #   COMPARE_DAT      the compare_dat program, for CLOSE_TO
 #   LINES_REGEX      pairs "file|regex": the file (in OUTDIR) must hold a line matching regex
+#   SAME_SCREEN_AS   a folder of an earlier run: the screen output (output.txt, which every run
+#                    writes into WORKDIR) must be the same line for line, except the lines that
+#                    hold the clock (Date, Time, Elapsed CPU time, the "time:" table)
 cmake_minimum_required(VERSION 3.25)
 
 # CASE names a file (written by tests/legacy/CMakeLists.txt) that sets the options above.
@@ -143,6 +146,31 @@ if(CLOSE_TO)
       fail("${OUTDIR}/${f} is not within ${RTOL}, ${ATOL} of ${CLOSE_TO}/${f}: ${cmp}")
     endif()
   endforeach()
+endif()
+
+# screen_lines(<file> <var>): the lines of a screen output without those that hold the clock.
+function(screen_lines file var)
+  file(STRINGS ${file} lines)
+  list(FILTER lines EXCLUDE REGEX "^ *(Date = |Time = |Elapsed CPU time = |time: )")
+  set(${var} "${lines}" PARENT_SCOPE)
+endfunction()
+if(SAME_SCREEN_AS)
+  screen_lines(${SAME_SCREEN_AS}/output.txt expected)
+  screen_lines(${WORKDIR}/output.txt got)
+  list(LENGTH expected n_expected)
+  list(LENGTH got n_got)
+  if(NOT n_got EQUAL n_expected)
+    fail("the screen output has ${n_got} lines (without the clock), ${SAME_SCREEN_AS}'s ${n_expected}")
+  endif()
+  math(EXPR last "${n_got} - 1")
+  foreach(k RANGE ${last})
+    list(GET expected ${k} a)
+    list(GET got ${k} b)
+    if(NOT a STREQUAL b)
+      fail("screen line ${k} differs from ${SAME_SCREEN_AS}'s:\n  ${a}\n  ${b}")
+    endif()
+  endforeach()
+  message(STATUS "screen output: ${n_got} lines (without the clock) as in ${SAME_SCREEN_AS}")
 endif()
 
 if(CHECK)
