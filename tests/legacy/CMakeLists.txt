@@ -180,6 +180,31 @@ legacy_case(effects.shear_cavity.no_xsph_changes_result PROGRAM legacy_shear_cav
   REJECT_REGEX "time: average_velocity"
   FILES f_xv.dat DIFFER_FROM ${golden}/shear_cavity)
 
+# The other effects the book leaves off, switched on in a scene: listed as on, timed, and the
+# saved state is no longer the book's. "<scene>|<parameter>=<value>[,...]|<effect name>". (The
+# tube's viscosity is no test: viscosity gives a gas eta = 0, so the result cannot change; its
+# external force acts only with gravity, as there are no wall particles.)
+foreach(entry "shock_tube|ex_force=.true.,self_gravity=.true.|external_force"
+              "shock_tube|average_velocity=.true.|average_velocity"
+              "shock_tube|sle=1|smoothing_length"
+              "shear_cavity|visc_artificial=.true.|artificial_viscosity"
+              "shear_cavity|heat_artificial=.true.|artificial_heat")
+  string(REPLACE "|" ";" entry "${entry}")
+  list(GET entry 0 scene)
+  list(GET entry 1 param)
+  string(REPLACE "," ";" param "${param}")
+  list(GET entry 2 effect)
+  if(scene STREQUAL shock_tube)
+    set(steps 40)
+  else()
+    set(steps 500)
+  endif()
+  legacy_sph_add_program(legacy_${scene}_with_${effect} SCENE ${scene} PARAMS ${param})
+  legacy_case(effects.${scene}.${effect}_changes_result PROGRAM legacy_${scene}_with_${effect}
+    INPUT ${steps} 0 EXPECT_REGEX "effect: ${effect} +on" "time: ${effect} +[0-9.]+ s"
+    FILES f_xv.dat f_state.dat f_other.dat DIFFER_FROM ${golden}/${scene})
+endforeach()
+
 # ---- Scaled runs (the bounding-grid paper's Tables 1 and 2, shortened) -------------------------
 # Shock tube, 1000 particles: the tube is 3.0 long, from -1.5 (f = 2.5) to 1.5.
 legacy_case(shock_tube.scaled PROGRAM shock_tube_direct
