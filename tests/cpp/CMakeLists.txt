@@ -62,6 +62,8 @@ foreach(dim 1 2 3)
     add_executable(bgrid_kernel_vs_fortran_${tag} kernel_vs_fortran_test.cpp)
     target_compile_definitions(bgrid_kernel_vs_fortran_${tag} PRIVATE
       BGRID_TEST_DIM=${dim} BGRID_TEST_SKF=${skf})
+    target_include_directories(bgrid_kernel_vs_fortran_${tag} PRIVATE
+      ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/cpp/src)  # simd_isa.hpp, support/
     target_link_libraries(bgrid_kernel_vs_fortran_${tag} PRIVATE
       legacy_kernel_${tag} bgrid GTest::gtest_main bgrid_warnings bgrid_exact_fp bgrid_native)
     gtest_discover_tests(bgrid_kernel_vs_fortran_${tag}

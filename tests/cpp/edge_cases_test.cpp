@@ -247,6 +247,47 @@ TEST(EdgeCases, OverflowThenRetry) {
   }
 }
 
+// From 2^17 particles on, the pair list is written with streaming stores: the overflow there
+// too writes nothing past the capacity, and the retry gives the pairs of a finder that never
+// overflowed. On a 1-D lattice at h = spacing the pairs are (k, k+1), the neighbours at 2h being
+// exactly at the cutoff and out.
+TEST(EdgeCases, OverflowThenRetryWithStreamingStores) {
+  const PointSet s = bgrid_test::lattice(1, (1 << 17) + 999, 1.0, 1.0);
+  bgrid::PairFinder fresh;
+  const PairListData want = run_finder(fresh, s, 1, s.n);
+  ASSERT_EQ(want.niac, s.n - 1);
+  for (int k = 0; k < want.niac; ++k) {
+    ASSERT_EQ(want.pair_i[k], k + 1);
+    ASSERT_EQ(want.pair_j[k], k + 2);
+  }
+  for (int threads : {1, 2}) {
+    bgrid::PairFinder finder;
+    finder.set_threads(threads);
+    const int capacity = want.niac - 1000;
+    const int guard = 64;
+    std::vector<int> pi(capacity + guard, -7), pj(capacity + guard, -7), count(s.n);
+    std::vector<double> w(capacity + guard, -7.0), dwdx(capacity + guard, -7.0);
+    bgrid::Particles p{1, s.n, s.x.data(), 1, s.h.data()};
+    bgrid::PairList out;
+    out.capacity = capacity;
+    out.pair_i = pi.data();
+    out.pair_j = pj.data();
+    out.w = w.data();
+    out.dwdx = dwdx.data();
+    out.countiac = count.data();
+    ASSERT_EQ(finder.find(p, 1, out), Status::kCapacityExceeded);
+    EXPECT_EQ(out.niac, want.niac);
+    for (int k = capacity; k < capacity + guard; ++k) {
+      ASSERT_EQ(pi[k], -7);
+      ASSERT_EQ(pj[k], -7);
+      ASSERT_EQ(w[k], -7.0);
+      ASSERT_EQ(dwdx[k], -7.0);
+    }
+    expect_same_pairs(want, run_finder(finder, s, 1, want.niac),
+                      "retry, threads " + std::to_string(threads));
+  }
+}
+
 TEST(EdgeCases, ZeroCapacityWithPairsReportsTheRequiredCount) {
   const PointSet s = bgrid_test::lattice(1, 50, 1.0, 1.0);
   bgrid::PairFinder finder;

@@ -1,5 +1,6 @@
 // The C++ kernel against the legacy Fortran kernel(r, dx, hsml, w, dwdx), bit for bit, over the
-// whole q range. Built once per (dim, skf), with BGRID_TEST_DIM and BGRID_TEST_SKF and the
+// whole q range: the scalar kernel directly, and the finder's own (vector) kernels through the
+// pair lists it returns, on every instruction set of its hot loop. Built once per (dim, skf), with BGRID_TEST_DIM and BGRID_TEST_SKF and the
 // Fortran routine compiled from legacy_sph/src/kernel.f with a matching param.inc.
 #include <gtest/gtest.h>
 
@@ -12,6 +13,8 @@
 #include <vector>
 
 #include "bgrid/kernel.hpp"
+#include "simd_isa.hpp"
+#include "support/pair_list.hpp"
 
 extern "C" void legacy_kernel(const double* r, const double* dx, const double* hsml, double* w,
                               double* dwdx);
@@ -126,6 +129,75 @@ TEST(KernelVsFortran, ZeroDistanceAndSpecialValues) {
     compare(kNaN, some, h);
     compare(100.0 * h, some, h);
   }
+}
+
+// The kernels the finder evaluates in its hot loop (vectors of 4 or 8 pairs, per instruction
+// set), against the Fortran: isolated two-particle clusters, 10 supports apart, whose separations
+// sweep q over the whole support in random directions. Each pair's w and dwdx must be the
+// Fortran's kernel(r, dx, hbar) with dx = x_i - x_j, r = sqrt(sum dx**2) and hbar as direct_find
+// forms them, for one h and for per-particle h.
+void expect_finder_matches_fortran(const bgrid_test::PointSet& s, const std::string& what) {
+  const int best = static_cast<int>(bgrid::detail::detected_isa());
+  for (int isa = 0; isa <= best; ++isa) {
+    bgrid::detail::force_isa(isa);
+    bgrid::PairFinder finder;
+    const bgrid_test::PairListData got = bgrid_test::run_finder(finder, s, kSkf, s.n);
+    bgrid::detail::force_isa(-1);
+    ASSERT_EQ(got.niac, s.n / 2) << what << ", isa " << isa;
+    for (int k = 0; k < got.niac; ++k) {
+      const int i = got.pair_i[k] - 1, j = got.pair_j[k] - 1;
+      ASSERT_EQ(j, i + 1) << what << ", isa " << isa;
+      double dx[3] = {0.0, 0.0, 0.0}, r2 = 0.0;
+      for (int d = 0; d < kDim; ++d) {
+        dx[d] = s.x[static_cast<std::size_t>(i) * kDim + d] -
+                s.x[static_cast<std::size_t>(j) * kDim + d];
+        r2 = r2 + dx[d] * dx[d];
+      }
+      const double r = std::sqrt(r2);
+      const double hbar = s.h.size() == 1 ? s.h[0] : (s.h[i] + s.h[j]) / 2;
+      double wf = -1.0, gf[3] = {-1.0, -1.0, -1.0};
+      legacy_kernel(&r, dx, &hbar, &wf, gf);
+      bool same = same_bits(wf, got.w[k]);
+      for (int d = 0; d < kDim; ++d)
+        same = same && same_bits(gf[d], got.dwdx[static_cast<std::size_t>(k) * kDim + d]);
+      ASSERT_TRUE(same) << what << ", isa " << isa << ", pair " << k + 1 << ": q = " << r / hbar
+                        << ", w " << hex(got.w[k]) << " (Fortran " << hex(wf) << ")";
+    }
+  }
+}
+
+TEST(KernelVsFortran, FinderKernelsOverTheWholeSupportOnEveryInstructionSet) {
+  const int clusters = 20000;
+  const double h = 0.015f;
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> jitter(0.5, 1.5);
+  bgrid_test::PointSet s;
+  s.dim = kDim;
+  s.n = 2 * clusters;
+  s.x.assign(static_cast<std::size_t>(kDim) * s.n, 0.0);
+  std::vector<double> hs(s.n);
+  const int side = kDim == 1 ? clusters : kDim == 2 ? 142 : 28;  // side^dim >= clusters
+  for (int c = 0; c < clusters; ++c) {
+    // q in (0, scale_k), just short of the cutoff so that every pair is found at every h.
+    const double q = kScale * (c + 0.5) / clusters * (1.0 - 1e-9);
+    double dx[3];
+    random_dx(rng, q * h, dx);
+    int rest = c;
+    for (int d = 0; d < kDim; ++d) {
+      const double centre = 10.0 * kScale * h * (rest % side);
+      rest /= side;
+      s.x[static_cast<std::size_t>(2 * c) * kDim + d] = centre;
+      s.x[static_cast<std::size_t>(2 * c + 1) * kDim + d] = centre - dx[d];
+    }
+    // Per-particle h: two values whose mean is h to within a few ulps (the pair stays inside).
+    const double a = h * jitter(rng);
+    hs[2 * c] = a;
+    hs[2 * c + 1] = 2.0 * h - a;
+  }
+  s.h = {h};
+  expect_finder_matches_fortran(s, "one h");
+  s.h = hs;
+  expect_finder_matches_fortran(s, "per-particle h");
 }
 
 }  // namespace

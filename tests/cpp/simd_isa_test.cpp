@@ -52,6 +52,14 @@ TEST(Simd, EveryInstructionSetMatchesOnALatticeAtTheCutoff) {
   expect_all_isas_agree(s, "lattice");
 }
 
+// The AVX-512 variant runs only where the CPU has it; elsewhere this says so in the test log
+// (a skipped test) instead of passing in silence.
+TEST(Simd, TheAvx512VariantRanHere) {
+  if (bgrid::detail::detected_isa() < bgrid::detail::Isa::kAvx512)
+    GTEST_SKIP() << "this CPU has no AVX-512: the AVX-512 variant of the hot loop was not run";
+  SUCCEED();
+}
+
 TEST(Simd, ForcingAnUnsupportedSetRestoresTheAutomaticChoice) {
   const bgrid::detail::Isa best = bgrid::detail::detected_isa();
   {
