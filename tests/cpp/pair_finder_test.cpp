@@ -24,6 +24,9 @@ std::string label(const PointSet& s, int skf, int divisions) {
 }
 
 // Every kernel and a sweep of divisions from 1 to more than the particles, against the oracle.
+// The finder may use fewer divisions than asked, to keep memory O(n) (at most 4n + 65536 cells,
+// and a bounded number of outer cells per particle); it never uses more, and in 1-D the
+// request of n + 13 keeps more cells than particles.
 void check_against_brute_force(const PointSet& s) {
   bgrid::PairFinder finder;
   for (int skf = 1; skf <= 3; ++skf) {
@@ -33,6 +36,14 @@ void check_against_brute_force(const PointSet& s) {
       std::array<int, 3> div{divisions, divisions, divisions};
       ASSERT_EQ(finder.set_divisions(s.dim, div.data()), bgrid::Status::kOk);
       expect_same_pairs(want, run_finder(finder, s, skf, want.niac + 5), label(s, skf, divisions));
+      const std::array<int, 3> used = finder.divisions_used();
+      for (int d = 0; d < s.dim && divisions >= 1; ++d) {
+        EXPECT_GE(used[d], 1) << label(s, skf, divisions);
+        EXPECT_LE(used[d], divisions) << label(s, skf, divisions);
+      }
+      if (s.dim == 1 && divisions == s.n + 13) {
+        EXPECT_GT(used[0], s.n) << label(s, skf, divisions);
+      }
     }
   }
 }
