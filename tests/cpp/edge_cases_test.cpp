@@ -211,18 +211,17 @@ TEST(EdgeCases, InvalidSmoothingLengthNamesParticle) {
 
 // On overflow: the required count, nothing past the capacity, and a retry that succeeds. Both the
 // serial path and the parallel one.
-TEST(EdgeCases, OverflowThenRetry) {
-  // 145^2 particles: enough for the parallel search.
-  const PointSet s = bgrid_test::lattice(2, 145, 1.0, 1.0);
-  const PairListData want = brute_force(s, 1);
+// Overflow with `capacity` pairs of room on 1 and 2 threads: the status and the required count,
+// nothing written into a guard past the capacity, then a retry with room that gives `want`.
+void expect_overflow_then_retry(const PointSet& s, const PairListData& want, int capacity) {
   for (int threads : {1, 2}) {
     bgrid::PairFinder finder;
     finder.set_threads(threads);
-    const int capacity = want.niac / 3;
     const int guard = 64;
-    std::vector<int> pi(capacity + guard, -7), pj(capacity + guard, -7), count(s.n);
-    std::vector<double> w(capacity + guard, -7.0), dwdx(2 * (capacity + guard), -7.0);
-    bgrid::Particles p{2, s.n, s.x.data(), 1, s.h.data()};
+    const std::size_t room = static_cast<std::size_t>(capacity) + guard;
+    std::vector<int> pi(room, -7), pj(room, -7), count(s.n);
+    std::vector<double> w(room, -7.0), dwdx(room * s.dim, -7.0);
+    bgrid::Particles p{s.dim, s.n, s.x.data(), static_cast<int>(s.h.size()), s.h.data()};
     bgrid::PairList out;
     out.capacity = capacity;
     out.pair_i = pi.data();
@@ -235,16 +234,24 @@ TEST(EdgeCases, OverflowThenRetry) {
     EXPECT_EQ(finder.required_pairs(), want.niac);
     EXPECT_NE(std::string(finder.last_error()).find(std::to_string(want.niac)), std::string::npos)
         << finder.last_error();
-    for (int k = capacity; k < capacity + guard; ++k) {
+    for (std::size_t k = capacity; k < room; ++k) {
       ASSERT_EQ(pi[k], -7);
       ASSERT_EQ(pj[k], -7);
       ASSERT_EQ(w[k], -7.0);
-      ASSERT_EQ(dwdx[2 * k], -7.0);
-      ASSERT_EQ(dwdx[2 * k + 1], -7.0);
     }
-    expect_same_pairs(want, run_finder(finder, s, 1, want.niac), "retry");
+    for (std::size_t k = static_cast<std::size_t>(capacity) * s.dim; k < room * s.dim; ++k)
+      ASSERT_EQ(dwdx[k], -7.0);
+    expect_same_pairs(want, run_finder(finder, s, 1, want.niac),
+                      "retry, threads " + std::to_string(threads));
     EXPECT_STREQ(finder.last_error(), "");
   }
+}
+
+TEST(EdgeCases, OverflowThenRetry) {
+  // 145^2 particles: enough for the parallel search.
+  const PointSet s = bgrid_test::lattice(2, 145, 1.0, 1.0);
+  const PairListData want = brute_force(s, 1);
+  expect_overflow_then_retry(s, want, want.niac / 3);
 }
 
 // From 2^17 particles on, the pair list is written with streaming stores: the overflow there
@@ -260,32 +267,7 @@ TEST(EdgeCases, OverflowThenRetryWithStreamingStores) {
     ASSERT_EQ(want.pair_i[k], k + 1);
     ASSERT_EQ(want.pair_j[k], k + 2);
   }
-  for (int threads : {1, 2}) {
-    bgrid::PairFinder finder;
-    finder.set_threads(threads);
-    const int capacity = want.niac - 1000;
-    const int guard = 64;
-    std::vector<int> pi(capacity + guard, -7), pj(capacity + guard, -7), count(s.n);
-    std::vector<double> w(capacity + guard, -7.0), dwdx(capacity + guard, -7.0);
-    bgrid::Particles p{1, s.n, s.x.data(), 1, s.h.data()};
-    bgrid::PairList out;
-    out.capacity = capacity;
-    out.pair_i = pi.data();
-    out.pair_j = pj.data();
-    out.w = w.data();
-    out.dwdx = dwdx.data();
-    out.countiac = count.data();
-    ASSERT_EQ(finder.find(p, 1, out), Status::kCapacityExceeded);
-    EXPECT_EQ(out.niac, want.niac);
-    for (int k = capacity; k < capacity + guard; ++k) {
-      ASSERT_EQ(pi[k], -7);
-      ASSERT_EQ(pj[k], -7);
-      ASSERT_EQ(w[k], -7.0);
-      ASSERT_EQ(dwdx[k], -7.0);
-    }
-    expect_same_pairs(want, run_finder(finder, s, 1, want.niac),
-                      "retry, threads " + std::to_string(threads));
-  }
+  expect_overflow_then_retry(s, want, want.niac - 1000);
 }
 
 TEST(EdgeCases, ZeroCapacityWithPairsReportsTheRequiredCount) {
