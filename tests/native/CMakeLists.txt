@@ -16,5 +16,6 @@ if(NOT BGRID_NATIVE)
             -DBUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}/build -DTARGETS=${targets}
             -DGENERATOR=${CMAKE_GENERATOR} -DCTEST=${CMAKE_CTEST_COMMAND}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/native_build.cmake)
-  set_tests_properties(native.cpp_suites PROPERTIES TIMEOUT 900)
+  # The longest test (a build of its own): started first, so that the others run beside it.
+  set_tests_properties(native.cpp_suites PROPERTIES TIMEOUT 900 COST 10000)
 endif()
