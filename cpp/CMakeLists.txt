@@ -26,7 +26,9 @@ set_target_properties(bgrid_shared PROPERTIES
   OUTPUT_NAME bgrid
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR})
-add_library(bgrid::bgrid ALIAS bgrid)
+# The package's names (BgridInstall.cmake), for projects that add this tree as a subdirectory.
+add_library(bgrid::bgrid ALIAS bgrid_shared)
+add_library(bgrid::bgrid_static ALIAS bgrid)
 
 foreach(target bgrid_objects bgrid bgrid_shared)
   target_include_directories(${target} PUBLIC

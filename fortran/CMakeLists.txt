@@ -33,7 +33,9 @@ foreach(kind static shared)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bgrid>)
   target_link_libraries(${target} PUBLIC ${core} stdc++)
 endforeach()
-add_library(bgrid::fortran ALIAS bgrid_fortran)
+# The package's names (BgridInstall.cmake), for projects that add this tree as a subdirectory.
+add_library(bgrid::fortran ALIAS bgrid_fortran_shared)
+add_library(bgrid::fortran_static ALIAS bgrid_fortran)
 
 # The drop-in direct_find and link_list (fortran/dropin/) are sources, not a library: a program
 # compiles them with its own param.inc in place of its direct_find.f and link_list.f. They need
@@ -41,6 +43,7 @@ add_library(bgrid::fortran ALIAS bgrid_fortran)
 set(BGRID_DROPIN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/dropin CACHE INTERNAL "bgrid drop-in folder")
 add_library(bgrid_dropin INTERFACE)
 set_target_properties(bgrid_dropin PROPERTIES EXPORT_NAME dropin)
+add_library(bgrid::dropin ALIAS bgrid_dropin)
 target_include_directories(bgrid_dropin INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bgrid>)
