@@ -123,6 +123,15 @@ legacy_case(shock_tube.linklist.long PROGRAM shock_tube_linklist INPUT 400 0
 set_tests_properties(legacy.shock_tube.linklist.long PROPERTIES
   DEPENDS legacy.shock_tube.direct.long)
 
+# Spec §2.4: with the single-precision literals, the first particle row of the cavity sits just
+# beyond the wall force's reach rr0 at step 1, so particle 1600's external acceleration is 0 at
+# step 1 and switches on at step 2 (a second fact of the original's behaviour, independent of
+# our golden files).
+legacy_case(shear_cavity.wall_force_switches_on_at_step_2 PROGRAM shear_cavity_direct
+  NAMELIST "&run steps = 2, print_step = 1 /"
+  EXPECT_REGEX "time step = +1 .*Information for particle \\*+ +1600\n[^\n]*\n +[-0-9.E+]+  0\\.000000E\\+00  0\\.000000E\\+00 .*time step = +2 "
+               "time step = +2 .*Information for particle \\*+ +1600\n[^\n]*\n +[-0-9.E+]+  0\\.000000E\\+00  -\\.[1-9][0-9]*E\\+0[0-9] ")
+
 # "Run more" continues the step count, the clock and the leap-frog: 20 + 20 steps equal 40.
 legacy_case(shock_tube.run_more_continues PROGRAM shock_tube_direct INPUT 20 1 20 0
   EXPECT_REGEX "Are you going to run more"
