@@ -1,7 +1,8 @@
 // The C++ kernel against the legacy Fortran kernel(r, dx, hsml, w, dwdx), bit for bit, over the
 // whole q range: the scalar kernel directly, and the finder's own (vector) kernels through the
-// pair lists it returns, on every instruction set of its hot loop. Built once per (dim, skf), with BGRID_TEST_DIM and BGRID_TEST_SKF and the
-// Fortran routine compiled from legacy_sph/src/kernel.f with a matching param.inc.
+// pair lists it returns, on every instruction set of its hot loop. Built once per (dim, skf), with
+// BGRID_TEST_DIM and BGRID_TEST_SKF and the Fortran routine compiled from legacy_sph/src/kernel.f
+// with a matching param.inc.
 #include <gtest/gtest.h>
 
 #include <cmath>

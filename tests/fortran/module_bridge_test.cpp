@@ -13,8 +13,8 @@
 
 extern "C" {
 int module_bridge_find(int dim, int n, const double* x, int nh, const double* h, int skf,
-                       int capacity, int* niac, int* pair_i, int* pair_j, double* w,
-                       double* dwdx, int* countiac, char* errmsg, int errlen);
+                       int capacity, int* niac, int* pair_i, int* pair_j, double* w, double* dwdx,
+                       int* countiac, char* errmsg, int errlen);
 void module_bridge_release(void);
 }
 
@@ -55,9 +55,9 @@ PairList run_c_api(int dim, int n, const std::vector<double>& x, const std::vect
   PairList p(dim, n, capacity);
   bgrid_finder* f = nullptr;
   EXPECT_EQ(bgrid_create(&f), BGRID_OK);
-  p.status = bgrid_find(f, dim, n, x.data(), static_cast<int>(h.size()), h.data(), skf, capacity,
-                        &p.niac, p.pair_i.data(), p.pair_j.data(), p.w.data(), p.dwdx.data(),
-                        p.countiac.data());
+  p.status =
+      bgrid_find(f, dim, n, x.data(), static_cast<int>(h.size()), h.data(), skf, capacity, &p.niac,
+                 p.pair_i.data(), p.pair_j.data(), p.w.data(), p.dwdx.data(), p.countiac.data());
   p.message = bgrid_last_error(f);
   bgrid_destroy(f);
   return p;
@@ -95,8 +95,8 @@ TEST_F(ModuleBridge, SamePairListAsTheCApiInEveryDimensionAndKernel) {
       const double h0 = std::pow(4.0 / n, 1.0 / dim);
       for (double& v : h) v = h0 * u(rng);
       const int capacity = 200000;
-      expect_identical(run_module(dim, n, x, h, skf, capacity), run_c_api(dim, n, x, h, skf, capacity),
-                       dim);
+      expect_identical(run_module(dim, n, x, h, skf, capacity),
+                       run_c_api(dim, n, x, h, skf, capacity), dim);
       const std::vector<double> h1{h0};
       expect_identical(run_module(dim, n, x, h1, skf, capacity),
                        run_c_api(dim, n, x, h1, skf, capacity), dim);
