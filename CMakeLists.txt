@@ -4,7 +4,24 @@ cmake_minimum_required(VERSION 3.25)
 project(bgrid
   VERSION 0.1.0
   DESCRIPTION "Bounding-grid pair finder for SPH, with Fortran drop-ins for Liu & Liu codes"
-  LANGUAGES CXX Fortran)
+  LANGUAGES NONE)
+
+# The languages are enabled one by one, so that a missing compiler stops configuration with the
+# Debian package to install rather than CMake's generic "No CMAKE_<LANG>_COMPILER could be found".
+include(CheckLanguage)
+foreach(lang_package "CXX|g++" "Fortran|gfortran")
+  string(REPLACE "|" ";" lang_package "${lang_package}")
+  list(GET lang_package 0 lang)
+  list(GET lang_package 1 package)
+  check_language(${lang})
+  if(NOT CMAKE_${lang}_COMPILER)
+    message(FATAL_ERROR
+      "bgrid needs a ${lang} compiler, and none was found.\n"
+      "On Debian or Ubuntu install it with:  apt-get install -y ${package}\n"
+      "(tests/setup.sh installs every missing package.)")
+  endif()
+  enable_language(${lang})
+endforeach()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
