@@ -313,20 +313,18 @@ c-----------------------------------------------------------------------
       include 'geom.inc'
       integer ntotal, nsteps
       double precision x(dim,maxn), hsml(maxn), dt
-      double precision tend, w, lo, hi
-      integer i, d
+      double precision tend, was_min(3), was_max(3)
+      integer d
 
       if (.not.shocktube .or. ntotal.lt.1) return
+      do d = 1, 3
+        was_min(d) = geo_min(d)
+        was_max(d) = geo_max(d)
+      enddo
       tend = nsteps*dt
-      w = 7.d0*tend + 4.d0*hsml(1)
-      do d = 1, dim
-        lo = x(d,1)
-        hi = x(d,1)
-        do i = 2, ntotal
-          lo = min(lo, x(d,i))
-          hi = max(hi, x(d,i))
-        enddo
-        geo_min(d) = min(geo_min(d), lo - w)
-        geo_max(d) = max(geo_max(d), hi + w)
+      call geom_box(ntotal, x, 7.d0*tend + 4.d0*hsml(1))
+      do d = 1, 3
+        geo_min(d) = min(geo_min(d), was_min(d))
+        geo_max(d) = max(geo_max(d), was_max(d))
       enddo
       end
