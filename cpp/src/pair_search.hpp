@@ -176,7 +176,9 @@ struct WriteSink {
         have_factors = true;
       }
     }
-    if (stream) {
+    // Nothing to write (the capacity is used up, or the caller passed no arrays because it only
+    // counts): the arrays may be null, and memcpy does not take a null pointer even for 0 bytes.
+    if (mw > 0 && stream) {
       stream_copy_isa<I>(out.pair_i + k, b.i, mw);
       stream_copy_isa<I>(out.pair_j + k, b.j, mw);
       if constexpr (kKernel) {
@@ -185,7 +187,7 @@ struct WriteSink {
         stream_copy_isa<I>(out.w + k, w, mw);
         stream_copy_isa<I>(out.dwdx + k * Dim, dwdx, mw * Dim);
       }
-    } else {
+    } else if (mw > 0) {
       std::memcpy(out.pair_i + k, b.i, sizeof(int) * mw);
       std::memcpy(out.pair_j + k, b.j, sizeof(int) * mw);
       if constexpr (kKernel) evaluate<I>(b, mw, out.w + k, out.dwdx + k * Dim, false);

@@ -17,6 +17,8 @@ program test_version
   write (expected, '(i0,".",i0,".",i0)', iostat=ios) major, minor, patch
   call check_equal(ios, 0, 'formatting the version number')
   call check_equal(version, trim(expected), 'version string against version number')
+  ! A main program's allocatables are saved, so they live until exit unless freed here.
+  deallocate (version)
 
   call check_finish()
 end program test_version
