@@ -10,22 +10,32 @@
 #   legacy_sph_add_library(<name> SCENE <scene> ...same options...)
 #
 # SCENE names a folder of legacy_sph/scenes/. PARAMS sets PARAMETER values of the scene's param.inc
-# (NNPS n is short for PARAMS nnps=n). REPLACE swaps a file of legacy_sph/src/ (by file name) for
-# another file (a path relative to the calling CMakeLists.txt, or absolute). SOURCES adds files
-# (paths as for REPLACE). LINK adds libraries, for example the bgrid drop-in's. The library carries the generated param.inc and the include
-# files of legacy_sph/src/ as PUBLIC include directories, so a test program that links it
-# compiles against the same param.inc.
+# (NNPS n is short for PARAMS nnps=n). REPLACE swaps a file of legacy_sph/src/ or
+# legacy_sph/harness/ (by file name) for another file (a path relative to the calling
+# CMakeLists.txt, or absolute). SOURCES adds files (paths as for REPLACE). LINK adds libraries, for
+# example the bgrid drop-in's. The library carries the generated param.inc and the include files
+# of legacy_sph/src/ and legacy_sph/harness/ as PUBLIC include directories, so a test program that
+# links it compiles against the same param.inc.
 
 set(LEGACY_SPH_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "legacy_sph source folder")
 
-# The main program, and every other source of legacy_sph/src/ (one file per routine group).
-set(LEGACY_SPH_MAIN sph.f CACHE INTERNAL "legacy_sph main program")
-set(LEGACY_SPH_SOURCES
-  art_heat.f art_visc.f av_vel.f density.f direct_find.f eos.f external_force.f grid_geom.f
-  guard.f hsml.f init_grid.f input.f internal_force.f kernel.f link_list.f output.f
-  part_timers.f run_config.f scene_cases.f single_step.f time_elapsed.f time_integration.f
-  time_print.f viscosity.f virt_part.f vtk.f
+# The sources come from sources.txt, the list the Makefile reads too: the book's routines of src/
+# and our harness of harness/, as paths relative to this folder. The main program is src/sph.f.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/sources.txt)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/sources.txt _legacy_sph_lines REGEX "^[a-z]")
+set(_legacy_sph_sources "")
+foreach(line IN LISTS _legacy_sph_lines)
+  string(STRIP "${line}" line)
+  if(NOT line STREQUAL "src/sph.f")
+    list(APPEND _legacy_sph_sources ${line})
+  endif()
+endforeach()
+set(LEGACY_SPH_MAIN src/sph.f CACHE INTERNAL "legacy_sph main program")
+set(LEGACY_SPH_SOURCES ${_legacy_sph_sources}
   CACHE INTERNAL "legacy_sph sources without the main program")
+set(LEGACY_SPH_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/harness
+  CACHE INTERNAL "legacy_sph folders of include files besides param.inc")
 
 # _legacy_sph_prepare(<name> <with_main> <args>...): writes <name>'s param.inc and sets
 # <name>_sources, <name>_include and <name>_link in the caller's scope.
@@ -75,8 +85,11 @@ function(_legacy_sph_prepare name with_main)
     list(APPEND names ${LEGACY_SPH_MAIN})
   endif()
   set(sources "")
+  set(basenames "")
   foreach(f IN LISTS names)
-    list(APPEND sources ${LEGACY_SPH_DIR}/src/${f})
+    list(APPEND sources ${LEGACY_SPH_DIR}/${f})
+    get_filename_component(b ${f} NAME)
+    list(APPEND basenames ${b})
   endforeach()
   list(LENGTH arg_REPLACE n)
   math(EXPR odd "${n} % 2")
@@ -85,12 +98,14 @@ function(_legacy_sph_prepare name with_main)
   endif()
   while(arg_REPLACE)
     list(POP_FRONT arg_REPLACE old_file new_file)
-    list(FIND names ${old_file} at)
+    list(FIND basenames ${old_file} at)
     if(at EQUAL -1)
-      message(FATAL_ERROR "legacy_sph: ${name}: REPLACE ${old_file}: not a file of legacy_sph/src")
+      message(FATAL_ERROR
+        "legacy_sph: ${name}: REPLACE ${old_file}: not a file of legacy_sph/src or harness")
     endif()
+    list(GET names ${at} old_path)
     get_filename_component(new_file ${new_file} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
-    list(REMOVE_ITEM sources ${LEGACY_SPH_DIR}/src/${old_file})
+    list(REMOVE_ITEM sources ${LEGACY_SPH_DIR}/${old_path})
     list(APPEND sources ${new_file})
   endwhile()
   foreach(f IN LISTS arg_SOURCES)
@@ -99,7 +114,7 @@ function(_legacy_sph_prepare name with_main)
   endforeach()
 
   set(${name}_sources ${sources} PARENT_SCOPE)
-  set(${name}_include ${include_dir} ${LEGACY_SPH_DIR}/src PARENT_SCOPE)
+  set(${name}_include ${include_dir} ${LEGACY_SPH_INCLUDE} PARENT_SCOPE)
   set(${name}_link ${arg_LINK} PARENT_SCOPE)
 endfunction()
 

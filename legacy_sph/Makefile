@@ -7,8 +7,9 @@
 #   make bgrid                the two scenes with bgrid's drop-in (needs bgrid installed, found
 #                             with pkg-config: PKG_CONFIG_PATH=<prefix>/lib/pkgconfig make bgrid)
 #
-# Each program is all of src/*.f compiled against one scene's param.inc (scenes/<scene>/), with
-# the PARAMETER nnps set by sed, in its own folder build/<program>/. A program is declared by
+# Each program is the sources listed in sources.txt compiled against one scene's param.inc
+# (scenes/<scene>/), with the PARAMETER nnps set by sed, in its own folder build/<program>/. A
+# program is declared by
 #
 #   $(eval $(call sph_program,<name>,<scene>,<nnps>,<sources>,<libraries>))
 #
@@ -22,11 +23,10 @@ endif
 FFLAGS ?= -O2 -ffp-contract=off -Wall -Wno-unused-dummy-argument
 BUILD ?= build
 
-SPH_SOURCES := $(addprefix src/,sph.f art_heat.f art_visc.f av_vel.f density.f direct_find.f \
-  eos.f external_force.f grid_geom.f guard.f hsml.f init_grid.f input.f internal_force.f \
-  kernel.f link_list.f output.f part_timers.f run_config.f scene_cases.f single_step.f \
-  time_elapsed.f time_integration.f time_print.f viscosity.f virt_part.f vtk.f)
-SPH_INCLUDES := $(wildcard src/*.inc)
+# The sources, from the list that CMakeLists.txt reads too (comment lines start with '#'): the
+# book's routines in src/, our harness in harness/.
+SPH_SOURCES := $(shell grep '^[a-z]' sources.txt)
+SPH_INCLUDES := $(wildcard src/*.inc harness/*.inc)
 
 PROGRAMS := shock_tube_direct shear_cavity_direct shock_tube_linklist shear_cavity_linklist
 
@@ -36,7 +36,7 @@ all: $(PROGRAMS)
 # sph_object(<name>,<source>): compile one source for program <name>.
 define sph_object
 $(BUILD)/$(1)/$(basename $(notdir $(2))).o: $(2) $(BUILD)/$(1)/param.inc $(SPH_INCLUDES)
-	$$(FC) $$(FFLAGS) $$(EXTRA_FFLAGS_$(1)) -I$(BUILD)/$(1) -Isrc -c $(2) -o $$@
+	$$(FC) $$(FFLAGS) $$(EXTRA_FFLAGS_$(1)) -I$(BUILD)/$(1) -Isrc -Iharness -c $(2) -o $$@
 endef
 
 # sph_program(<name>,<scene>,<nnps>,<sources>,<libraries>): the program build/bin/<name>.
