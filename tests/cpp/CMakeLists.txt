@@ -9,13 +9,14 @@ add_executable(bgrid_cpp_tests
   edge_cases_test.cpp
   c_api_test.cpp
   simd_isa_test.cpp
-  work_split_test.cpp)
+  work_split_test.cpp
+  concurrency_test.cpp)
 target_include_directories(bgrid_cpp_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/cpp/src)  # internal headers under test (exact_radius, simd_isa)
 target_link_libraries(bgrid_cpp_tests PRIVATE
   bgrid GTest::gtest_main bgrid_warnings bgrid_exact_fp bgrid_native)
-gtest_discover_tests(bgrid_cpp_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(bgrid_cpp_tests TEST_PREFIX cpp. DISCOVERY_TIMEOUT 60)
 
 # The global operator new is replaced here to count allocations, so this suite has its own
 # executable.
@@ -23,7 +24,7 @@ add_executable(bgrid_allocation_tests allocation_test.cpp)
 target_include_directories(bgrid_allocation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bgrid_allocation_tests PRIVATE
   bgrid GTest::gtest_main bgrid_warnings bgrid_exact_fp bgrid_native)
-gtest_discover_tests(bgrid_allocation_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(bgrid_allocation_tests TEST_PREFIX cpp. DISCOVERY_TIMEOUT 60)
 
 # The finder with floating-point traps on (invalid, division by zero, overflow), as Fortran
 # programs built with -ffpe-trap run it. A trap kills the process, so this suite has its own
@@ -34,7 +35,7 @@ target_include_directories(bgrid_fpe_tests PRIVATE
   ${PROJECT_SOURCE_DIR}/cpp/src)  # simd_isa.hpp, to run every instruction set
 target_link_libraries(bgrid_fpe_tests PRIVATE
   bgrid GTest::gtest_main bgrid_warnings bgrid_exact_fp bgrid_native)
-gtest_discover_tests(bgrid_fpe_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(bgrid_fpe_tests TEST_PREFIX cpp. DISCOVERY_TIMEOUT 60)
 
 # The kernels against legacy_sph's Fortran kernel, bit for bit: one executable per (dim, skf),
 # each with the Fortran routine compiled against a generated param.inc. kernel.f is copied next
@@ -67,6 +68,6 @@ foreach(dim 1 2 3)
     target_link_libraries(bgrid_kernel_vs_fortran_${tag} PRIVATE
       legacy_kernel_${tag} bgrid GTest::gtest_main bgrid_warnings bgrid_exact_fp bgrid_native)
     gtest_discover_tests(bgrid_kernel_vs_fortran_${tag}
-      TEST_SUFFIX .dim${dim}_skf${skf} DISCOVERY_TIMEOUT 60)
+      TEST_PREFIX cpp. TEST_SUFFIX .dim${dim}_skf${skf} DISCOVERY_TIMEOUT 60)
   endforeach()
 endforeach()

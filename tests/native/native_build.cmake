@@ -22,6 +22,6 @@ if(NOT flags MATCHES "-march=native")
 endif()
 run("the native suites" ${CTEST} --test-dir ${BUILD_DIR} --output-on-failure
     --parallel ${cores}
-    -R "^(PairFinder|EdgeCases|CApi|Simd|KernelVsFortran|Kernel|Allocation|ExactRadius|WorkSplit)\\.")
+    -R "^cpp\\.")
 string(REGEX MATCH "[0-9]+% tests passed[^\n]*" summary "${output}")
 message(STATUS "-march=native build: ${summary}")
