@@ -4,8 +4,11 @@ c
 c     guard_start(ntotal, vx, mass, u)   keep the initial total energy
 c     guard_check(itimestep, ntotal, x, vx, mass, rho, p, u)
 c                                        check the state after a step
+c     step_done(itimestep, time, ntotal, x, vx, mass, rho, p, u)
+c                                        note the step (run.inc), then
+c                                        guard_check
 c
-c     time_integration calls guard_check after every step, before a save
+c     time_integration calls step_done after every step, before a save
 c     can write the new state, so that a run that goes wrong stops with
 c     one clear line (standard error, exit status 1) and never writes a
 c     NaN or an Inf.  The guard only reads the state: a run it lets
@@ -36,6 +39,26 @@ c-----------------------------------------------------------------------
       double precision guard_energy
 
       e0 = guard_energy(ntotal, vx, mass, u)
+      end
+
+c-----------------------------------------------------------------------
+      subroutine step_done(itimestep, time, ntotal, x, vx, mass, rho, p,
+     &           u)
+c-----------------------------------------------------------------------
+c     After step itimestep, at time: note the step and the time for the
+c     writers (run_istep, run_time of run.inc), then check the new state
+c     (guard_check) before anything can write it.
+c-----------------------------------------------------------------------
+      implicit none
+      include 'param.inc'
+      include 'run.inc'
+      integer itimestep, ntotal
+      double precision time, x(dim,maxn), vx(dim,maxn), mass(maxn),
+     &     rho(maxn), p(maxn), u(maxn)
+
+      run_istep = itimestep
+      run_time = time
+      call guard_check(itimestep, ntotal, x, vx, mass, rho, p, u)
       end
 
 c-----------------------------------------------------------------------

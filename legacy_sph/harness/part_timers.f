@@ -4,6 +4,9 @@ c
 c     part_init             zero every timer (call once, at start)
 c     part_start(k)         start timer k
 c     part_stop(k)          stop timer k, adding the time since start
+c     part_to(k)            stop the part that part_to started last, if
+c                           it still runs, and start part k
+c     part_end              stop the part that part_to started last
 c     part_report           print the table of the parts
 c     part_effects          print which effects the scene switches on
 c
@@ -21,6 +24,7 @@ c-----------------------------------------------------------------------
         part_sum(k) = 0.d0
         part_t0(k) = 0
       enddo
+      part_now = 0
       end
 
 c-----------------------------------------------------------------------
@@ -43,6 +47,31 @@ c-----------------------------------------------------------------------
 
       call system_clock(now, rate)
       part_sum(k) = part_sum(k) + dble(now - part_t0(k))/dble(rate)
+      end
+
+c-----------------------------------------------------------------------
+      subroutine part_to(k)
+c-----------------------------------------------------------------------
+c     One call between two parts of single_step instead of a stop and a
+c     start: the parts follow one another there.
+c-----------------------------------------------------------------------
+      implicit none
+      include 'timers.inc'
+      integer k
+
+      call part_end
+      call part_start(k)
+      part_now = k
+      end
+
+c-----------------------------------------------------------------------
+      subroutine part_end
+c-----------------------------------------------------------------------
+      implicit none
+      include 'timers.inc'
+
+      if (part_now.ne.0) call part_stop(part_now)
+      part_now = 0
       end
 
 c-----------------------------------------------------------------------

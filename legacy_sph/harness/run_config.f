@@ -159,6 +159,56 @@ c     cavity (the viscous limit dt < h**2/(8 nu) binds there).
       end
 
 c-----------------------------------------------------------------------
+      subroutine run_begin(dt)
+c-----------------------------------------------------------------------
+c     The main program's first call: the run configuration (run_config)
+c     and the part timers (part_init).
+c
+c     dt  time step: the book's single-precision literal of the scene,
+c         or the namelist's dt                                   [out]
+c-----------------------------------------------------------------------
+      implicit none
+      include 'run.inc'
+      double precision dt
+
+      call run_config
+      call part_init
+      dt = run_dt
+      end
+
+c-----------------------------------------------------------------------
+      subroutine run_segment(maxtimestep, ios, ntotal, x, hsml, dt)
+c-----------------------------------------------------------------------
+c     Before each run segment of the main program: the step count, then
+c     room in the link_list grid for that many steps (geom_reach).
+c
+c     maxtimestep  steps of the segment: as read from standard input
+c                  (checked here), or the namelist's steps     [in/out]
+c     ios          iostat of that read (not used with a namelist's
+c                  steps)                                          [in]
+c     ntotal, x, hsml, dt  the main program's                      [in]
+c-----------------------------------------------------------------------
+      implicit none
+      include 'param.inc'
+      include 'run.inc'
+      integer maxtimestep, ios, ntotal
+      double precision x(dim,maxn), hsml(maxn), dt
+
+      if (run_asksteps) then
+        if (ios.ne.0) then
+          call run_fail('cannot read the number of time steps from '//
+     &                  'standard input')
+        endif
+        if (maxtimestep.lt.0) then
+          call run_fail('the number of time steps must not be negative')
+        endif
+      else
+        maxtimestep = run_steps
+      endif
+      call geom_reach(ntotal, x, hsml, maxtimestep, dt)
+      end
+
+c-----------------------------------------------------------------------
       subroutine read_run_nml(fname, n, dt, steps, pstep, sstep, dir,
      &           refine, vtk, series, series_from, guard)
 c-----------------------------------------------------------------------
@@ -206,18 +256,29 @@ c-----------------------------------------------------------------------
 c-----------------------------------------------------------------------
       subroutine run_dir_make(dir)
 c-----------------------------------------------------------------------
-c     The default directory data/ is created when it is missing.
+c     The default directory data/ is created when it is missing, by the
+c     C library's mkdir (POSIX), which prints nothing: the one line on
+c     failure is ours.  Not execute_command_line('mkdir ...'), which
+c     flang-new 16 does not implement.  511 is the mode 0777, which the
+c     umask narrows as it does for the mkdir command.
 c-----------------------------------------------------------------------
+      use iso_c_binding, only: c_int, c_char, c_null_char
       implicit none
+      interface
+        function c_mkdir(path, mode) bind(c, name='mkdir')
+          import c_int, c_char
+          integer(c_int) c_mkdir
+          character(kind=c_char) path(*)
+          integer(c_int), value :: mode
+        end function c_mkdir
+      end interface
       character*(*) dir
       logical there
       integer ios
 
       inquire(file=trim(dir), exist=there)
       if (.not.there) then
-c       mkdir's own complaint is silenced: the one line is ours.
-        call execute_command_line('mkdir -p '//trim(dir)//
-     &                            ' 2>/dev/null', exitstat=ios)
+        ios = c_mkdir(trim(dir)//c_null_char, 511_c_int)
         inquire(file=trim(dir)//'/.', exist=there)
         if (.not.there) then
           call run_fail('output directory '//trim(dir)//

@@ -1,6 +1,6 @@
 ! timers.inc: wall-clock time per part of the computation (our
-! addition), accumulated by part_start/part_stop (part_timers.f) and
-! printed by part_report at the end of a run.
+! addition), accumulated by part_start/part_stop and part_to/part_end
+! (part_timers.f) and printed by part_report at the end of a run.
 !
 ! Parts: the neighbour search, the density, the internal forces, one
 ! part per effect that a scene can switch on, and the whole run.
@@ -14,6 +14,8 @@
       parameter (t_artheat = 9, t_avvel = 10, t_total = 11)
 ! part_sum(k)    seconds accumulated in part k
 ! part_t0(k)     clock count when part k was last started
+! part_now       the part part_to started, while it runs (0: none)
       double precision part_sum(npart)
       integer*8 part_t0(npart)
-      common /sphtim/ part_sum, part_t0
+      integer part_now
+      common /sphtim/ part_sum, part_t0, part_now

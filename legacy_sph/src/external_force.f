@@ -19,13 +19,11 @@ c     dvxdt   acceleration with respect to x, y and z            [out]
 c
 c     r0 = 1.25e-5 is half the book cavity's spacing, hard-coded as in
 c     the original, and p1, p2 are held in double precision variables,
-c     so the powers are real powers.  With the namelist's refine (our
-c     addition) r0 follows the spacing, 1.25e-5*40/n, the same bits for
-c     n = 40: a fixed r0 would reach past the first fluid row at n > 40.
+c     so the powers are real powers.  wall_r0 scales r0 with the
+c     namelist's refine (our addition), the same bits for n = 40.
 c-----------------------------------------------------------------------
       implicit none
       include 'param.inc'
-      include 'run.inc'
       integer ntotal, niac, pair_i(max_interaction),
      &     pair_j(max_interaction), itype(maxn)
       double precision mass(maxn), x(dim,maxn), hsml(maxn),
@@ -50,7 +48,7 @@ c     Consider self-gravity or not ?
 c     Boundary particle force and penalty anti-penetration force.
 
       rr0 = 1.25e-5
-      if (run_refine) rr0 = rr0*(40.d0/dble(run_n))
+      call wall_r0(rr0)
       dd = 1.e-2
       p1 = 12
       p2 = 4

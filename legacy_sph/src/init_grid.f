@@ -13,18 +13,17 @@ c     maxgridx upper limit of the grid                           [out]
 c     mingridx lower limit of the grid                           [out]
 c     dgeomx   extent of the grid                                [out]
 c
-c     About nppg = 3 particles per cell on average.  The limits are the
-c     scene's (geom.inc), not the fixed +-10 of param.inc, and the reach
-c     ghsmlx counts the kernel support scale_k*hsml, so that every pair
-c     closer than the support lies in the searched cells; the original
-c     counted hsml alone and lost pairs on fine grids.  maxngx, maxngy,
-c     maxngz come from param.inc.  The cell counts are worked out in the
-c     3-vectors dg, ng (padded with 1), so that the branches of the
-c     other dimensions carry no index beyond dim.
+c     About nppg = 3 particles per cell on average.  The limits are
+c     the scene's (geom_limits), not the fixed +-10 of param.inc, and
+c     the reach ghsmlx counts the kernel support scale_k*hsml, so that
+c     every pair closer than the support lies in the searched cells; the
+c     original counted hsml alone and lost pairs on fine grids.
+c     maxngx, maxngy, maxngz come from param.inc.  The cell counts are
+c     worked out in the 3-vectors dg, ng (padded with 1), so that the
+c     branches of the other dimensions carry no index beyond dim.
 c-----------------------------------------------------------------------
       implicit none
       include 'param.inc'
-      include 'geom.inc'
       integer ntotal, grid(maxngx,maxngy,maxngz), ngridx(dim),
      &     ghsmlx(dim)
       double precision hsml, maxgridx(dim), mingridx(dim), dgeomx(dim)
@@ -47,9 +46,8 @@ c-----------------------------------------------------------------------
 
 c     Range of the grid, from the scene:
 
+      call geom_limits(mingridx, maxgridx)
       do d = 1, dim
-        maxgridx(d) = geo_max(d)
-        mingridx(d) = geo_min(d)
         dgeomx(d) = maxgridx(d) - mingridx(d)
         if (.not.(dgeomx(d).gt.0.d0)) then
           print *,' >>> ERROR <<< : link_list grid has no extent in ',

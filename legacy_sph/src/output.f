@@ -16,55 +16,17 @@ c     itype  types of particles                                 [in]
 c     hsml   smoothing lengths of particles                     [in]
 c     ntotal total particle number                              [in]
 c
-c     Our additions, both off unless the namelist asks for them: with
-c     series, the same three files are also written with the step number
-c     in their names (f_xv_00001000.dat, ...), from step series_from on,
-c     so that a run keeps its history (the cavity's time averages); with
-c     vtk, vtk_write adds a VTK file of real and virtual particles.
+c     out_extra (our addition) then writes the files the namelist may
+c     ask for: numbered copies of these three (series) and VTK (vtk).
 c-----------------------------------------------------------------------
       implicit none
       include 'param.inc'
-      include 'run.inc'
       integer itype(maxn), ntotal
       double precision x(dim, maxn), vx(dim, maxn), mass(maxn),
      &     rho(maxn), p(maxn), u(maxn), c(maxn), hsml(maxn)
-      character*9 tag
-
-      call output_files(x, vx, mass, rho, p, u, itype, hsml, ntotal,
-     &                  '')
-      if (run_series .and. run_istep.ge.run_sfrom) then
-        write(tag,'(a,i8.8)') '_', run_istep
-        call output_files(x, vx, mass, rho, p, u, itype, hsml, ntotal,
-     &                    tag)
-      endif
-      if (run_vtk) then
-        call vtk_write(x, vx, mass, rho, p, u, itype, hsml,
-     &                 ntotal + run_nvirt)
-      endif
-      end
-
-c-----------------------------------------------------------------------
-      subroutine output_files(x, vx, mass, rho, p, u, itype, hsml,
-     &           ntotal, tag)
-c-----------------------------------------------------------------------
-c     Write f_xv<tag>.dat, f_state<tag>.dat and f_other<tag>.dat, with
-c     the original's records and FORMATs.
-c-----------------------------------------------------------------------
-      implicit none
-      include 'param.inc'
-      include 'run.inc'
-      integer itype(maxn), ntotal
-      double precision x(dim, maxn), vx(dim, maxn), mass(maxn),
-     &     rho(maxn), p(maxn), u(maxn), hsml(maxn)
-      character*(*) tag
       integer i, d
 
-      open(1, file=trim(run_dir)//'/f_xv'//tag//'.dat',
-     &     status='replace')
-      open(2, file=trim(run_dir)//'/f_state'//tag//'.dat',
-     &     status='replace')
-      open(3, file=trim(run_dir)//'/f_other'//tag//'.dat',
-     &     status='replace')
+      call run_open3('f_', '', 'replace')
 
       write(1,*) ntotal
       do i = 1, ntotal
@@ -80,4 +42,5 @@ c-----------------------------------------------------------------------
       close(1)
       close(2)
       close(3)
+      call out_extra(x, vx, mass, rho, p, u, itype, hsml, ntotal)
       end

@@ -6,7 +6,8 @@ c-----------------------------------------------------------------------
 c     One evaluation of the right-hand sides: virtual particles, pair
 c     search, density, and the forces.  Only the effects that param.inc
 c     switches on are evaluated (each call below sits under its switch),
-c     and each part is timed (timers.inc).
+c     and each part is timed: part_to (our harness) stops the part that
+c     runs and starts the next one, part_end stops the last one.
 c
 c     itimestep current time step number                          [in]
 c     dt        time step                                         [in]
@@ -64,16 +65,15 @@ c     Positions of the virtual particles:
 
       nvirt = 0
       if (virtual_part) then
-        call part_start(t_virtual)
+        call part_to(t_virtual)
         call virt_part(itimestep, ntotal, nvirt, hsml, mass, x, vx,
      &       rho, u, p, itype)
-        call part_stop(t_virtual)
       endif
-      run_nvirt = nvirt
+      call run_note_virt(nvirt)
 
 c     Interaction parameters, the pairs and the kernel values:
 
-      call part_start(t_search)
+      call part_to(t_search)
       if (nnps.eq.1) then
         call direct_find(itimestep, ntotal+nvirt, hsml, x, niac,
      &       pair_i, pair_j, w, dwdx, ns)
@@ -84,11 +84,10 @@ c     Interaction parameters, the pairs and the kernel values:
 c       The original called tree_search here, which it never shipped.
         call run_fail('nnps = 3: tree_search is not part of this code')
       endif
-      call part_stop(t_search)
 
 c     Density approximation or change rate:
 
-      call part_start(t_density)
+      call part_to(t_density)
       if (summation_density) then
         call sum_density(ntotal+nvirt, hsml, mass, niac, pair_i,
      &       pair_j, w, itype, rho)
@@ -96,66 +95,59 @@ c     Density approximation or change rate:
         call con_density(ntotal+nvirt, mass, niac, pair_i, pair_j,
      &       dwdx, vx, itype, x, rho, drho)
       endif
-      call part_stop(t_density)
 
 c     Dynamic viscosity:
 
       if (visc) then
-        call part_start(t_visc)
+        call part_to(t_visc)
         call viscosity(ntotal+nvirt, itype, x, rho, eta)
-        call part_stop(t_visc)
       endif
 
 c     Internal forces:
 
-      call part_start(t_intforce)
+      call part_to(t_intforce)
       call int_force(itimestep, dt, ntotal+nvirt, hsml, mass, vx, niac,
      &     rho, eta, pair_i, pair_j, dwdx, u, itype, x, t, c, p,
      &     indvxdt, tdsdt, du)
-      call part_stop(t_intforce)
 
 c     Artificial viscosity:
 
       if (visc_artificial) then
-        call part_start(t_artvisc)
+        call part_to(t_artvisc)
         call art_visc(ntotal+nvirt, hsml, mass, x, vx, niac, rho, c,
      &       pair_i, pair_j, w, dwdx, ardvxdt, avdudt)
-        call part_stop(t_artvisc)
       endif
 
 c     External forces:
 
       if (ex_force) then
-        call part_start(t_exforce)
+        call part_to(t_exforce)
         call ext_force(ntotal+nvirt, mass, x, niac, pair_i, pair_j,
      &       itype, hsml, exdvxdt)
-        call part_stop(t_exforce)
       endif
 
 c     Evolution of the smoothing length, then the artificial heat
 c     (which therefore sees the new h, as in the original):
 
       if (sle.ne.0) then
-        call part_start(t_hsml)
+        call part_to(t_hsml)
         call h_upgrade(dt, ntotal, mass, vx, rho, niac, pair_i,
      &       pair_j, dwdx, hsml)
-        call part_stop(t_hsml)
       endif
 
       if (heat_artificial) then
-        call part_start(t_artheat)
+        call part_to(t_artheat)
         call art_heat(ntotal+nvirt, hsml, mass, x, vx, niac, rho, u,
      &       c, pair_i, pair_j, w, dwdx, ahdudt)
-        call part_stop(t_artheat)
       endif
 
 c     Average velocity (XSPH) of each particle, for the drift:
 
       if (average_velocity) then
-        call part_start(t_avvel)
+        call part_to(t_avvel)
         call av_vel(ntotal, mass, niac, pair_i, pair_j, w, vx, rho, av)
-        call part_stop(t_avvel)
       endif
+      call part_end
 
 c     Convert the rates to the velocity and energy equations:
 

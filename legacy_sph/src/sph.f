@@ -3,7 +3,9 @@ c-----------------------------------------------------------------------
 c-----------------------------------------------------------------------
 c     SPH driver in the style of Liu & Liu (2003).  The scene and every
 c     switch come from param.inc; the run (size, dt, steps, output
-c     directory) from an optional namelist file, see run_config.
+c     directory) from an optional namelist file (run_begin, our
+c     harness), and the step count from it or from standard input
+c     (run_segment checks the count and readies the grid for it).
 c
 c     x      coordinates of particles                       [in/out]
 c     vx     velocities of particles                        [in/out]
@@ -35,13 +37,11 @@ c-----------------------------------------------------------------------
       parameter (stars = '  '//
      &     '***************************************************')
 
-      call run_config
-      call part_init
+      call run_begin(dt)
       call time_print
       call time_elapsed(s1)
       call part_effects
 
-      dt = run_dt
       call input(x, vx, mass, rho, p, u, itype, hsml, ntotal)
 
 1     continue
@@ -50,17 +50,8 @@ c-----------------------------------------------------------------------
         write(*,*)'          Please input the maximal time steps '
         write(*,*) stars
         read(*,*,iostat=ios) maxtimestep
-        if (ios.ne.0) then
-          call run_fail('cannot read the number of time steps from '//
-     &                  'standard input')
-        endif
-        if (maxtimestep.lt.0) then
-          call run_fail('the number of time steps must not be negative')
-        endif
-      else
-        maxtimestep = run_steps
       endif
-      call geom_reach(ntotal, x, hsml, maxtimestep, dt)
+      call run_segment(maxtimestep, ios, ntotal, x, hsml, dt)
 
       call time_integration(x, vx, mass, rho, p, u, c, s, e, itype,
      &     hsml, ntotal, maxtimestep, dt)

@@ -28,8 +28,9 @@ c     between calls (SAVE, zero at load), so that a second call goes on
 c     where the first stopped: the numbering, the time and the predictor
 c     continue, as the original did on compilers with static locals.
 c     The print and save cadence is the run's (run.inc).  After every
-c     step the stability guard (guard.f, our addition) checks the new
-c     state, before a save can write it; it only reads the state.
+c     step, step_done (our harness) notes the step and the time for the
+c     writers and the stability guard checks the new state, before a
+c     save can write it; it only reads the state.
 c-----------------------------------------------------------------------
       implicit none
       include 'param.inc'
@@ -149,11 +150,7 @@ c       Definition of variables out of the function vector:
         endif
 
         time = time + dt
-        run_istep = itimestep
-        run_time = time
-
-c       The new state is checked before anything can write it.
-        call guard_check(itimestep, ntotal, x, vx, mass, rho, p, u)
+        call step_done(itimestep, time, ntotal, x, vx, mass, rho, p, u)
 
         if (mod(itimestep,run_sstep).eq.0) then
           call output(x, vx, mass, rho, p, u, c, itype, hsml, ntotal)

@@ -24,8 +24,10 @@ c     bottom y = 0, then the left x = 0 and right x = xl walls, each one
 c     row spaced dx/2, the corners owned by the lid and the bottom row:
 c     2*(2n+1) + 2*(2n-1) = 8n particles.  Their mass is rho*dx**2 like
 c     a real particle's although they are spaced dx/2 (kept from the
-c     original, see legacy_sph/README.md).  With refine the side stays
-c     1e-3 (shear_cavity).
+c     original, see legacy_sph/README.md).  cavity_size gives the size,
+c     as to shear_cavity.  The files live in the run directory
+c     (run_open3), and the run's print and save intervals (run.inc)
+c     apply.
 c-----------------------------------------------------------------------
       implicit none
       include 'param.inc'
@@ -33,23 +35,12 @@ c-----------------------------------------------------------------------
       integer itimestep, ntotal, nvirt, itype(maxn)
       double precision hsml(maxn), mass(maxn), x(dim,maxn),
      &     vx(dim,maxn), rho(maxn), u(maxn), p(maxn)
-      integer i, j, d, im, mp, ios
+      integer i, j, d, im, mp
       double precision xl, dx, v_inf, pos(2), vel(2)
 
       if (vp_input) then
 
-        open(1, file=trim(run_dir)//'/xv_vp.dat', status='old',
-     &       iostat=ios)
-        if (ios.ne.0) call run_fail('cannot open '//trim(run_dir)//
-     &                              '/xv_vp.dat')
-        open(2, file=trim(run_dir)//'/state_vp.dat', status='old',
-     &       iostat=ios)
-        if (ios.ne.0) call run_fail('cannot open '//trim(run_dir)//
-     &                              '/state_vp.dat')
-        open(3, file=trim(run_dir)//'/other_vp.dat', status='old',
-     &       iostat=ios)
-        if (ios.ne.0) call run_fail('cannot open '//trim(run_dir)//
-     &                              '/other_vp.dat')
+        call run_open3('', '_vp', 'old')
         read(1,*) nvirt
         if (ntotal+nvirt.gt.maxn) call run_fail('xv_vp.dat: real and '
      &                        //'virtual particles exceed maxn')
@@ -67,13 +58,10 @@ c-----------------------------------------------------------------------
 
 c       pos and vel carry the two components, so that no constant
 c       index 2 appears for the 1-D builds that compile this too.
-        if (dim.ne.2) then
-          call run_fail('virtual particles are generated for dim = 2')
-        endif
+        if (dim.ne.2) call run_fail('virtual particles are generated '//
+     &                              'for dim = 2')
         nvirt = 0
-        mp = run_n
-        xl = 1.0e-3*(dble(run_n)/40.d0)
-        if (run_refine) xl = 1.0e-3
+        call cavity_size(mp, xl)
         dx = xl/mp
         v_inf = 1.e-3
 
@@ -133,9 +121,7 @@ c       Monaghan type virtual particle on the right side
       endif
 
       if (mod(itimestep,run_sstep).eq.0) then
-        open(1, file=trim(run_dir)//'/xv_vp.dat', status='replace')
-        open(2, file=trim(run_dir)//'/state_vp.dat', status='replace')
-        open(3, file=trim(run_dir)//'/other_vp.dat', status='replace')
+        call run_open3('', '_vp', 'replace')
         write(1,*) nvirt
         do i = ntotal + 1, ntotal + nvirt
           write(1,1001) i, (x(d, i), d=1,dim), (vx(d, i), d = 1, dim)

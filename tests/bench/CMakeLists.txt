@@ -49,7 +49,8 @@ foreach(dim 1 2 3)
   # The legacy searches with this dimension's param.inc, and their C bridge.
   add_library(bench_legacy_${dim}d STATIC
     ${legacy_src}/direct_find.f ${legacy_src}/link_list.f ${legacy_src}/init_grid.f
-    ${legacy_src}/grid_geom.f ${legacy_src}/kernel.f legacy/legacy_bridge.f90)
+    ${legacy_src}/grid_geom.f ${legacy_src}/kernel.f ${LEGACY_SPH_DIR}/harness/geom.f
+    legacy/legacy_bridge.f90)
   target_include_directories(bench_legacy_${dim}d PRIVATE ${bench_gen}/${dim}d ${legacy_src}
     ${LEGACY_SPH_DIR}/harness)
   target_compile_options(bench_legacy_${dim}d PRIVATE -Wno-unused-dummy-argument)
