@@ -36,6 +36,13 @@ set(bench_maxng_1 "${BENCH_MAXN};1;1")
 set(bench_maxng_2 "1000;1000;1")
 set(bench_maxng_3 "128;128;128")
 
+# The expert cell-list baseline (cell_list.hpp), one library for the three dimensions.
+add_library(bench_cell_list STATIC cell_list.cpp)
+target_link_libraries(bench_cell_list PRIVATE bgrid bench_method_flags bgrid_warnings)
+if(TARGET OpenMP::OpenMP_CXX)
+  target_link_libraries(bench_cell_list PUBLIC OpenMP::OpenMP_CXX)
+endif()
+
 foreach(dim 1 2 3)
   set(BENCH_DIM ${dim})
   set(BENCH_MAX_INTERACTION ${bench_max_interaction_${dim}})
@@ -61,7 +68,7 @@ foreach(dim 1 2 3)
   add_executable(bgrid_bench_pairs_${dim}d bench_pairs.cpp)
   target_include_directories(bgrid_bench_pairs_${dim}d PRIVATE ${bench_gen}/${dim}d ${bench_gen}
                              ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(bgrid_bench_pairs_${dim}d PRIVATE bgrid bench_legacy_${dim}d
+  target_link_libraries(bgrid_bench_pairs_${dim}d PRIVATE bgrid bench_legacy_${dim}d bench_cell_list
                         nanoflann::nanoflann bench_method_flags bgrid_warnings)
 endforeach()
 

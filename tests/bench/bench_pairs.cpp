@@ -36,6 +36,7 @@
 #include "bench_flags_Fortran.h"
 #include "bgrid/bgrid.h"
 #include "bgrid/kernel.hpp"
+#include "cell_list.hpp"
 #include "point_sets.hpp"
 
 // The library's count of the candidate pairs examined by the last find, when bgrid.h declares
@@ -91,7 +92,7 @@ void progress(const char* format, Args... args) {
 struct Options {
   bool quick = false;
   std::vector<std::string> sets;  // empty: all of this dimension
-  std::string methods = "bgrid,sweep,direct_find,link_list,nanoflann";
+  std::string methods = "bgrid,sweep,direct_find,link_list,nanoflann,cell_any,cell_canonical";
   std::string pairs_file, sweep_file;
   double limit = 60.0;          // direct_find and link_list: time a call only if predicted below
   double prefix_target = 10.0;  // else time a prefix predicted to take about this long
@@ -463,6 +464,7 @@ struct PairsRow {
   double bytes = -1.0;
   double speedup = -1.0;
   std::string verified;
+  double canon_any = -1.0;  // canonical / any-order time of the same method and threads
 };
 
 std::string fmt(const char* format, double v) {
@@ -472,12 +474,13 @@ std::string fmt(const char* format, double v) {
 }
 
 const char* const kPairsHeader =
-    "%-34s %-20s %3s %8s %-12s %-11s %7s %-11s %9s %11s %11s %4s %-22s %11s %9s %9s %7s %s\n";
+    "%-34s %-20s %3s %8s %-12s %-14s %7s %-11s %9s %11s %11s %4s %-22s %11s %9s %9s %7s %-9s "
+    "%s\n";
 
 void print_pairs_header(std::FILE* out) {
   std::fprintf(out, kPairsHeader, "set", "family", "dim", "n", "h", "method", "threads",
                "divisions", "pairs", "time_s", "min_s", "reps", "timing", "pairs_per_s",
-               "cand_pair", "B_per_n", "speedup", "verified");
+               "cand_pair", "B_per_n", "speedup", "verified", "canon_any");
 }
 
 void print_pairs_row(std::FILE* out, const PointSet& s, std::int64_t pairs, const PairsRow& r) {
@@ -490,7 +493,8 @@ void print_pairs_row(std::FILE* out, const PointSet& s, std::int64_t pairs, cons
       fmt("%.4e", pairs / r.time).c_str(),
       r.candidates < 0 ? "-" : fmt("%.3f", r.candidates / std::max<double>(pairs, 1)).c_str(),
       r.bytes < 0 ? "-" : fmt("%.1f", r.bytes / s.n).c_str(),
-      r.speedup < 0 ? "-" : fmt("%.2f", r.speedup).c_str(), r.verified.c_str());
+      r.speedup < 0 ? "-" : fmt("%.2f", r.speedup).c_str(), r.verified.c_str(),
+      r.canon_any < 0 ? "-" : fmt("%.3f", r.canon_any).c_str());
   std::fflush(out);
 }
 
@@ -524,6 +528,9 @@ class SetBench {
       }
     }
     if (o_.wants("nanoflann")) nanoflann();
+    // Any order first, so that the canonical rows can give the ratio of the two.
+    if (o_.wants("cell_any")) cell_list(bgrid_bench::CellOrder::kAny);
+    if (o_.wants("cell_canonical")) cell_list(bgrid_bench::CellOrder::kCanonical);
   }
 
  private:
@@ -758,6 +765,68 @@ class SetBench {
     print_pairs_row(pairs_out_, s_, pairs_, r);
   }
 
+  // The expert cell list (cell_list.hpp) on 1 and 2 threads: canonical order checked like
+  // direct_find (same pairs, same order, same bits), any order like link_list (same sorted set,
+  // same bits per pair); both with the same countiac.
+  void cell_list(bgrid_bench::CellOrder order) {
+    const bool canonical = order == bgrid_bench::CellOrder::kCanonical;
+    const std::string method = canonical ? "cell_canonical" : "cell_any";
+    if (!s_.uniform_h()) {
+      progress("%s: %s takes one h for all particles: not run", s_.name.c_str(), method.c_str());
+      return;
+    }
+    for (int threads = 1; threads <= 2; ++threads) {
+      bgrid_bench::CellList<kDim> list(threads);
+      auto call = [&] {
+        int niac = 0;
+        const bgrid_bench::CellStatus status = list.find(
+            s_.n, s_.x.data(), s_.h[0], order, other_.capacity, &niac, other_.pair_i.get(),
+            other_.pair_j.get(), other_.w.get(), other_.dwdx.get(), other_.countiac.get());
+        other_.niac = niac;
+        return status;
+      };
+      const bgrid_bench::CellStatus first = call();
+      if (first == bgrid_bench::CellStatus::kTooManyCells) {
+        progress("%s: %s: not run (%s: the set spans more than 4n + 65536 cells of edge 2h)",
+                 s_.name.c_str(), method.c_str(), bgrid_bench::cell_status_name(first));
+        return;
+      }
+      const auto check = [&](bgrid_bench::CellStatus status) {
+        if (status != bgrid_bench::CellStatus::kOk)
+          fail(s_.name + ": " + method + ": " + bgrid_bench::cell_status_name(status));
+      };
+      check(first);
+      const Timing t = measure([&] { check(call()); }, o_.budget, o_.max_reps);
+      const std::string what = s_.name + ": " + method + " on " + std::to_string(threads) +
+                               " thread" + (threads > 1 ? "s" : "");
+      if (canonical) {
+        verify_exact(what, ref_, other_, s_.n);
+      } else {
+        verify_set(what, ref_, other_, s_.n);
+      }
+      PairsRow r;
+      r.method = method;
+      r.threads = threads;
+      r.divisions = list.grid();
+      r.time = t.median;
+      r.min = t.min;
+      r.reps = t.reps;
+      r.candidates = list.candidates();
+      r.bytes = list.memory_bytes();
+      r.verified = canonical ? "exact" : "set";
+      double& mine = (canonical ? cell_canonical_time_ : cell_any_time_)[threads - 1];
+      mine = t.median;
+      if (threads == 2)
+        r.speedup = (canonical ? cell_canonical_time_ : cell_any_time_)[0] / t.median;
+      if (canonical && cell_any_time_[threads - 1] > 0)
+        r.canon_any = t.median / cell_any_time_[threads - 1];
+      progress("%s: %s, %d thread%s (%s): %.4g s", s_.name.c_str(), method.c_str(), threads,
+               threads > 1 ? "s" : "", bgrid_bench::CellList<kDim>::uses_avx2() ? "AVX2" : "scalar",
+               t.median);
+      print_pairs_row(pairs_out_, s_, pairs_, r);
+    }
+  }
+
   const Options& o_;
   const PointSet& s_;
   std::FILE* pairs_out_;
@@ -767,6 +836,7 @@ class SetBench {
   PairArrays ref_, other_;
   double ref_time_ = 0.0;
   PairsRow auto_row_;
+  double cell_any_time_[2] = {0.0, 0.0}, cell_canonical_time_[2] = {0.0, 0.0};
 };
 
 // The compile options without the warning options (-W...), which do not change the code.
@@ -798,8 +868,14 @@ void print_flags(std::FILE* out, const Options& o) {
                code_flags(BENCH_BASE_FLAGS_CXX, BENCH_BGRID_OPTIONS_CXX).c_str());
   std::fprintf(out,
                "# methods: bgrid (C API, 1 and 2 threads); direct_find, link_list "
-               "(legacy_sph/src, 1 thread); nanoflann %d.%d.%d radius search (1 thread)\n",
-               NANOFLANN_VERSION >> 8, (NANOFLANN_VERSION >> 4) & 0xf, NANOFLANN_VERSION & 0xf);
+               "(legacy_sph/src, 1 thread); nanoflann %d.%d.%d radius search (1 thread); "
+               "cell_any, cell_canonical: the expert cell list (tests/bench/cell_list.hpp, "
+               "%s loops, 1 and 2 threads)\n",
+               NANOFLANN_VERSION >> 8, (NANOFLANN_VERSION >> 4) & 0xf, NANOFLANN_VERSION & 0xf,
+               bgrid_bench::CellList<kDim>::uses_avx2() ? "AVX2" : "scalar");
+  std::fprintf(out,
+               "# canon_any: time of the canonical order / time of any order, same method and "
+               "threads (the cell list; bgrid has no any-order mode yet)\n");
   std::fprintf(out,
                "# time: median of reps calls; legacy calls predicted over %.3g s are timed "
                "on a prefix and extrapolated (timing column); cubic spline, w and dwdx filled\n",
@@ -812,7 +888,8 @@ int usage(const char* program) {
                "[--sweep FILE]\n"
                "       [--limit S] [--prefix-target S] [--budget S] [--max-reps N]\n"
                "       [--sweep-max-candidates C] [--list] [--flags]\n"
-               "methods: bgrid,sweep,direct_find,link_list,nanoflann (bgrid's reference run "
+               "methods: bgrid,sweep,direct_find,link_list,nanoflann,cell_any,cell_canonical\n"
+               "         (bgrid's reference run "
                "always happens)\n",
                program);
   return 2;

@@ -13,6 +13,7 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bgrid_bench {
@@ -105,15 +106,18 @@ inline PointSet lattice_2d(const std::string& family, int m, double jitter, std:
 
 /// n particles of a 2-D clustered set: 80 % from a Gaussian blob (sigma 1), 20 % uniform over
 /// [-4, 4]^2, numbered row by row over a grid of width h (as a code that renumbers its particles
-/// spatially holds them); h is the spacing at the blob's centre. With outliers, 8 particles
-/// follow on a circle 1e6 h away.
-inline PointSet cluster_2d(const std::string& family, int n, bool outliers) {
+/// spatially holds them); h is the spacing at the blob's centre times h_scale. With outliers, 8
+/// particles follow on a circle 1e6 h away. Shuffled: the row-by-row numbering is then permuted
+/// at random (a fixed seed), as a code holds particles it never renumbers.
+inline PointSet cluster_2d(const std::string& family, int n, bool outliers, bool shuffled = false,
+                           double h_scale = 1.0) {
   PointSet s;
   s.family = family;
   s.name = count_name(family, n);
   s.dim = 2;
   const int blob = n / 5 * 4;
-  const double h = std::sqrt(2.0 * kPi / blob);  // one particle per h^2 at the centre
+  // One particle per (h / h_scale)^2 at the centre.
+  const double h = h_scale * std::sqrt(2.0 * kPi / blob);
   std::mt19937_64 rng(20240601);
   std::vector<double> px(n), py(n);
   for (int k = 0; k < n; ++k) {
@@ -131,6 +135,15 @@ inline PointSet cluster_2d(const std::string& family, int n, bool outliers) {
   std::sort(order.begin(), order.end(), [&](int a, int b) {
     return row(a) != row(b) ? row(a) < row(b) : (px[a] != px[b] ? px[a] < px[b] : a < b);
   });
+  if (shuffled) {
+    // Fisher-Yates with our own uniform transform, so that the permutation is the same with
+    // every standard library (std::shuffle's is not specified).
+    std::mt19937_64 mix(20240602);
+    for (int k = n - 1; k > 0; --k) {
+      const int m = std::min(k, static_cast<int>(uniform(mix) * (k + 1)));
+      std::swap(order[k], order[m]);
+    }
+  }
   for (int k : order) {
     s.x.push_back(px[k]);
     s.x.push_back(py[k]);
@@ -183,6 +196,19 @@ inline PointSet cluster2d_outliers(int n) {
   return cluster_2d("cluster2d_outliers", n, true);
 }
 
+/// h of cluster2d widened so that the set has about 5 pairs per particle (niac / n), as many as
+/// the 2-D lattice: cluster2d's h gives 2.8.
+constexpr double kClusterFiveScale = 1.34;
+
+/// The cluster with about 5 pairs per particle, numbered row by row.
+inline PointSet cluster2d_rows(int n) {
+  return cluster_2d("cluster2d_rows", n, false, false, kClusterFiveScale);
+}
+/// The same particles and h, their numbering shuffled.
+inline PointSet cluster2d_shuffled(int n) {
+  return cluster_2d("cluster2d_shuffled", n, false, true, kClusterFiveScale);
+}
+
 /// An m^3 lattice of cell centres, spacing 2.5e-5, x fastest, h = 1.2 dx.
 inline PointSet lattice3d(int m) {
   const double dx = 2.5e-5;
@@ -207,7 +233,8 @@ inline PointSet lattice3d(int m) {
 
 /// Every set of the benchmark, in the order of the tables. Sizes are particle counts (1-D and
 /// clustered sets) or particles per side (lattices). The sets plus lattice2d 100 x 100
-/// and 500 x 500 and lattice3d 40^3, which give the time-against-n figure more points.
+/// and 500 x 500 and lattice3d 40^3, which give the time-against-n figure more points, and the
+/// cluster with 5 pairs per particle in row order and shuffled (the cell-list baseline's sets).
 inline const std::vector<SetSpec>& set_specs() {
   using namespace detail;
   static const std::vector<SetSpec> specs = {
@@ -226,6 +253,8 @@ inline const std::vector<SetSpec>& set_specs() {
       {"cluster2d", 2, 1000000, 10000, count_name, cluster2d},
       {"cluster2d_outliers", 2, 100000, 2000, count_name, cluster2d_outliers},
       {"cluster2d_outliers", 2, 1000000, 10000, count_name, cluster2d_outliers},
+      {"cluster2d_rows", 2, 1000000, 10000, count_name, cluster2d_rows},
+      {"cluster2d_shuffled", 2, 1000000, 10000, count_name, cluster2d_shuffled},
       {"lattice3d", 3, 40, 8, side3_name, lattice3d},
       {"lattice3d", 3, 100, 16, side3_name, lattice3d},
   };
