@@ -9,8 +9,9 @@
 #                          [LINK <target> ...])
 #   legacy_sph_add_library(<name> SCENE <scene> ...same options...)
 #
-# SCENE names a folder of legacy_sph/scenes/. PARAMS sets PARAMETER values of the scene's param.inc
-# (NNPS n is short for PARAMS nnps=n). REPLACE swaps a file of legacy_sph/src/ or
+# SCENE names a folder of legacy_sph/scenes/: a book scene with its param.inc, or an overlay of one
+# (overlay.txt, see _legacy_sph_scene). PARAMS sets PARAMETER values of the scene's param.inc, after
+# the overlay's (NNPS n is short for PARAMS nnps=n). REPLACE swaps a file of legacy_sph/src/ or
 # legacy_sph/harness/ (by file name) for another file (a path relative to the calling
 # CMakeLists.txt, or absolute). SOURCES adds files (paths as for REPLACE). LINK adds libraries, for
 # example the bgrid drop-in's. The library carries the generated param.inc and the include files
@@ -37,6 +38,55 @@ set(LEGACY_SPH_SOURCES ${_legacy_sph_sources}
 set(LEGACY_SPH_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/harness
   CACHE INTERNAL "legacy_sph folders of include files besides param.inc")
 
+# _legacy_sph_scene(<name> <scene> <base_var> <text_var> <params_var>): the scene's base (a book
+# scene, the folder that holds a param.inc), the text that starts <name>'s param.inc, and the
+# PARAMS of the scene. A book scene (shock_tube, shear_cavity) is its param.inc with no PARAMS.
+# Every other scene is an overlay: its folder holds overlay.txt, whose line "base=<scene>" names
+# a book scene and whose other lines "<name>=<value>" are the PARAMETERs it changes; lines that
+# start with '#' describe the scene and head the generated param.inc as '!' comments.
+function(_legacy_sph_scene name scene base_var text_var params_var)
+  set(dir ${LEGACY_SPH_DIR}/scenes/${scene})
+  set(params "")
+  set(head "")
+  if(EXISTS ${dir}/param.inc)
+    set(base ${scene})
+  elseif(EXISTS ${dir}/overlay.txt)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${dir}/overlay.txt)
+    file(STRINGS ${dir}/overlay.txt lines)
+    set(base "")
+    set(changes "")
+    foreach(line IN LISTS lines)
+      if(line MATCHES "^#(.*)$")
+        string(APPEND head "!${CMAKE_MATCH_1}\n")
+      elseif(line MATCHES "^base=([a-z_0-9]+)$")
+        set(base ${CMAKE_MATCH_1})
+      elseif(line MATCHES "^([a-z_0-9]+)=(.+)$")
+        list(APPEND params "${line}")
+        string(APPEND changes "!   ${CMAKE_MATCH_1} = ${CMAKE_MATCH_2}\n")
+      elseif(NOT line STREQUAL "")
+        message(FATAL_ERROR "legacy_sph: ${name}: scenes/${scene}/overlay.txt: '${line}' is "
+                            "none of '# comment', 'base=<scene>', '<name>=<value>'")
+      endif()
+    endforeach()
+    if(NOT base OR NOT EXISTS ${LEGACY_SPH_DIR}/scenes/${base}/param.inc)
+      message(FATAL_ERROR "legacy_sph: ${name}: scenes/${scene}/overlay.txt names no book scene "
+                          "(base=${base})")
+    endif()
+    string(PREPEND head "! Scene ${scene} (scenes/${scene}/overlay.txt): scenes/${base}/param.inc"
+                        " with\n${changes}")
+    string(APPEND head "!\n")
+  else()
+    message(FATAL_ERROR "legacy_sph: ${name}: no scene '${scene}' (no param.inc or overlay.txt "
+                        "in ${dir})")
+  endif()
+  set(inc ${LEGACY_SPH_DIR}/scenes/${base}/param.inc)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${inc})
+  file(READ ${inc} text)
+  set(${base_var} ${base} PARENT_SCOPE)
+  set(${text_var} "${head}${text}" PARENT_SCOPE)
+  set(${params_var} "${params}" PARENT_SCOPE)
+endfunction()
+
 # _legacy_sph_prepare(<name> <with_main> <args>...): writes <name>'s param.inc and sets
 # <name>_sources, <name>_include and <name>_link in the caller's scope.
 function(_legacy_sph_prepare name with_main)
@@ -44,16 +94,15 @@ function(_legacy_sph_prepare name with_main)
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "legacy_sph: ${name}: unknown arguments ${arg_UNPARSED_ARGUMENTS}")
   endif()
-  set(scene_inc ${LEGACY_SPH_DIR}/scenes/${arg_SCENE}/param.inc)
-  if(NOT arg_SCENE OR NOT EXISTS ${scene_inc})
-    message(FATAL_ERROR "legacy_sph: ${name}: no scene '${arg_SCENE}' (${scene_inc})")
+  if(NOT arg_SCENE)
+    message(FATAL_ERROR "legacy_sph: ${name}: no SCENE")
   endif()
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${scene_inc})
+  _legacy_sph_scene(${name} ${arg_SCENE} base_scene text params)
 
-  # param.inc with the PARAMETER values replaced by name. Each name has exactly one statement
-  # "parameter (name = value)" in a scene's param.inc.
-  file(READ ${scene_inc} text)
-  set(params ${arg_PARAMS})
+  # param.inc with the PARAMETER values replaced by name, the overlay's first and then the
+  # caller's. Each name has exactly one statement "parameter (name = value)" in a book scene's
+  # param.inc.
+  list(APPEND params ${arg_PARAMS})
   if(arg_NNPS)
     list(APPEND params "nnps=${arg_NNPS}")
   endif()
@@ -65,7 +114,7 @@ function(_legacy_sph_prepare name with_main)
     set(pvalue ${CMAKE_MATCH_2})
     set(pattern "parameter \\(${pname} = [^)\n]*\\)")
     if(NOT text MATCHES "${pattern}")
-      message(FATAL_ERROR "legacy_sph: ${name}: ${arg_SCENE}/param.inc has no PARAMETER ${pname}")
+      message(FATAL_ERROR "legacy_sph: ${name}: ${base_scene}/param.inc has no PARAMETER ${pname}")
     endif()
     string(REGEX REPLACE "${pattern}" "parameter (${pname} = ${pvalue})" text "${text}")
   endforeach()
