@@ -11,11 +11,13 @@
 //
 //   bgrid_bench_pairs_<d>d [--quick] [--set NAME]... [--methods LIST] [--pairs FILE]
 //                          [--sweep FILE] [--limit S] [--prefix-target S] [--budget S]
-//                          [--max-reps N] [--sweep-max-candidates C] [--list] [--flags]
+//                          [--max-reps N] [--sweep-max-candidates C] [--cell-scalar] [--list]
+//                          [--flags]
 //
-// --list prints the names of this dimension's sets; --flags prints the table header comments
-// (compiler flags and method notes). Without --pairs/--sweep the tables go to standard output;
-// progress goes to standard error.
+// --cell-scalar runs the cell list's scalar loops instead of its AVX2 ones. --list prints the names
+// of this dimension's sets; --flags prints the table header comments (compiler flags and method
+// notes). Without --pairs/--sweep the tables go to standard output; progress goes to standard
+// error.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -887,7 +889,7 @@ int usage(const char* program) {
                "usage: %s [--quick] [--set NAME]... [--methods LIST] [--pairs FILE] "
                "[--sweep FILE]\n"
                "       [--limit S] [--prefix-target S] [--budget S] [--max-reps N]\n"
-               "       [--sweep-max-candidates C] [--list] [--flags]\n"
+               "       [--sweep-max-candidates C] [--cell-scalar] [--list] [--flags]\n"
                "methods: bgrid,sweep,direct_find,link_list,nanoflann,cell_any,cell_canonical\n"
                "         (bgrid's reference run "
                "always happens)\n",
@@ -926,6 +928,8 @@ int main(int argc, char** argv) {
       o.max_reps = std::max(1, std::atoi(value().c_str()));
     } else if (arg == "--sweep-max-candidates") {
       o.sweep_max_candidates = std::atof(value().c_str());
+    } else if (arg == "--cell-scalar") {
+      bgrid_bench::CellList<kDim>::force_scalar(true);
     } else if (arg == "--list") {
       list = true;
     } else if (arg == "--flags") {

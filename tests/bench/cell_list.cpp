@@ -5,6 +5,7 @@
 #include "cell_list.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -243,6 +244,7 @@ struct Grid {
 struct PackTables {
   alignas(32) int perm64[16][8];
   alignas(32) int perm32[16][8];
+  alignas(16) int ones[16][4];  // 1 in the lanes of the mask, 0 elsewhere
   PackTables() {
     for (int m = 0; m < 16; ++m) {
       int k = 0;
@@ -259,6 +261,7 @@ struct PackTables {
         perm32[m][k] = 0;
       }
       for (int e = 4; e < 8; ++e) perm32[m][e] = 0;
+      for (int lane = 0; lane < 4; ++lane) ones[m][lane] = (m >> lane) & 1;
     }
   }
 };
@@ -407,14 +410,23 @@ std::string CellList<Dim>::grid() const {
   return g;
 }
 
+namespace {
+std::atomic<bool> g_force_scalar{false};
+}
+
 template <int Dim>
 bool CellList<Dim>::uses_avx2() {
 #if CELL_LIST_X86
   static const bool yes = __builtin_cpu_supports("avx2");
-  return yes;
+  return yes && !g_force_scalar.load();
 #else
   return false;
 #endif
+}
+
+template <int Dim>
+void CellList<Dim>::force_scalar(bool on) {
+  g_force_scalar.store(on);
 }
 
 namespace {
@@ -602,7 +614,7 @@ CellStatus CellList<Dim>::find(int n, const double* x, double h, CellOrder order
       const int reach = Stencil<Dim>::reach(g);
       const int top = static_cast<int>(std::min<std::int64_t>(ncp, std::int64_t{c1} + reach + 1));
       th.base = start[c0];
-      th.counts.assign(start[top] - th.base, 0);
+      th.counts.assign(start[top] - th.base + 4, 0);  // 4 of padding for the 4-lane adds
 #if CELL_LIST_X86
       if (avx2) {
         avx2::search_any(g, th, c0, c1);
@@ -652,7 +664,7 @@ CellStatus CellList<Dim>::find(int n, const double* x, double h, CellOrder order
         for (int k = 0; k < t; ++k) {
           const Thread<Dim>& o = *m.state[k];
           const int q = p - o.base;
-          if (q >= 0 && q < static_cast<int>(o.counts.size())) v += o.counts[q];
+          if (q >= 0 && q < static_cast<int>(o.counts.size()) - 4) v += o.counts[q];
         }
         countiac[idp[p]] = v;
       }

@@ -90,8 +90,12 @@ class CellList {
   double memory_bytes() const;
   /// The cells of the last find per axis, without the ghost layer, e.g. "500x500".
   std::string grid() const;
-  /// Whether the AVX2 loops are used (the CPU has AVX2); else the scalar ones.
+  /// Whether the AVX2 loops are used (the CPU has AVX2 and they are not switched off); else the
+  /// scalar ones.
   static bool uses_avx2();
+  /// Switches the AVX2 loops off (true) or back to the CPU's choice (false), for every list:
+  /// the scalar loops can then be checked on a machine with AVX2.
+  static void force_scalar(bool on);
 
   struct Impl;
 

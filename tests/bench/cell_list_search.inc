@@ -94,50 +94,68 @@ inline void flush(const Grid<Dim>& g, Thread<Dim>& th) {
   th.count = 0;
 }
 
-/// The lanes of a block [b, b + 4) that are inside the run [.., e).
-inline int live_lanes(int b, int e) {
-  const int k = e - b;
-  return k >= 4 ? 15 : (1 << k) - 1;
+/// Runs [b, e) in blocks of 4 candidates: block(b, lanes) with the lanes inside the run, all 4
+/// but in the last block. The tail is split off so that full blocks need no mask.
+template <class Block>
+inline void blocks(int b, int e, Block&& block) {
+  for (; b + 4 <= e; b += 4) block(b, 15);
+  if (b < e) block(b, (1 << (e - b)) - 1);
+}
+
+/// r2 of xa against the 4 candidates at b, and dx per axis.
+template <int Dim>
+inline __m256d distance4(const Grid<Dim>& g, const __m256d* xa, int b, __m256d* dx) {
+  for (int d = 0; d < Dim; ++d) dx[d] = _mm256_sub_pd(xa[d], _mm256_loadu_pd(g.xs[d] + b));
+  __m256d r2 = _mm256_mul_pd(dx[0], dx[0]);
+  for (int d = 1; d < Dim; ++d) r2 = _mm256_add_pd(r2, _mm256_mul_pd(dx[d], dx[d]));
+  return r2;
+}
+
+inline __m256d pack64(__m256d v, int mask) {
+  const __m256i p = _mm256_load_si256(reinterpret_cast<const __m256i*>(kPack.perm64[mask]));
+  return _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(v), p));
+}
+inline __m128i pack32(__m128i v, int mask) {
+  const __m256i p = _mm256_load_si256(reinterpret_cast<const __m256i*>(kPack.perm32[mask]));
+  return _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(_mm256_castsi128_si256(v), p));
 }
 
 /// Any order: tests a's coordinates against the run [b, e) of sorted positions and left-packs
-/// the accepted candidates into the batch.
+/// the accepted candidates into the batch. Nothing branches on the outcome (which half the
+/// blocks would mispredict): the 4 lanes are always stored, and the count moves by the accepted.
 template <int Dim>
 inline void test_run_any(const Grid<Dim>& g, Thread<Dim>& th, const __m256d* xa, int ida, int a,
                          int b, int e) {
   const __m256d tv = _mm256_set1_pd(g.t);
   int* counts = th.counts.data() - th.base;
-  for (; b < e; b += 4) {
+  const __m128i iv = _mm_set1_epi32(ida);
+  int total = 0;
+  blocks(b, e, [&](int k, int lanes) {
     __m256d dx[Dim];
-    for (int d = 0; d < Dim; ++d) dx[d] = _mm256_sub_pd(xa[d], _mm256_loadu_pd(g.xs[d] + b));
-    __m256d r2 = _mm256_mul_pd(dx[0], dx[0]);
-    for (int d = 1; d < Dim; ++d) r2 = _mm256_add_pd(r2, _mm256_mul_pd(dx[d], dx[d]));
-    int mask = _mm256_movemask_pd(_mm256_cmp_pd(r2, tv, _CMP_LT_OQ)) & live_lanes(b, e);
-    if (!mask) continue;
+    const __m256d r2 = distance4(g, xa, k, dx);
+    const int mask = _mm256_movemask_pd(_mm256_cmp_pd(r2, tv, _CMP_LT_OQ)) & lanes;
     const int c = th.count;
-    const __m256i p64 = _mm256_load_si256(reinterpret_cast<const __m256i*>(kPack.perm64[mask]));
-    const __m256i p32 = _mm256_load_si256(reinterpret_cast<const __m256i*>(kPack.perm32[mask]));
-    for (int d = 0; d < Dim; ++d)
-      _mm256_storeu_pd(th.dx[d] + c,
-                       _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(dx[d]), p64)));
-    _mm256_storeu_pd(th.r2 + c,
-                     _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(r2), p64)));
-    const __m128i ids = _mm_loadu_si128(reinterpret_cast<const __m128i*>(g.id + b));
+    for (int d = 0; d < Dim; ++d) _mm256_storeu_pd(th.dx[d] + c, pack64(dx[d], mask));
+    _mm256_storeu_pd(th.r2 + c, pack64(r2, mask));
+    const __m128i ids = _mm_loadu_si128(reinterpret_cast<const __m128i*>(g.id + k));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(th.J + c), pack32(ids, mask));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(th.I + c), iv);
+    // countiac of the candidates: 1 in each accepted lane (counts has 4 entries of padding).
+    __m128i* cb = reinterpret_cast<__m128i*>(counts + k);
     _mm_storeu_si128(
-        reinterpret_cast<__m128i*>(th.J + c),
-        _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(_mm256_castsi128_si256(ids), p32)));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(th.I + c), _mm_set1_epi32(ida));
-    const int k = __builtin_popcount(mask);
-    th.count = c + k;
-    counts[a] += k;
-    for (int bits = mask; bits; bits &= bits - 1) ++counts[b + __builtin_ctz(bits)];
+        cb, _mm_add_epi32(_mm_loadu_si128(cb),
+                          _mm_load_si128(reinterpret_cast<const __m128i*>(kPack.ones[mask]))));
+    const int n = __builtin_popcount(mask);
+    total += n;
+    th.count = c + n;
     if (th.count > kBatch - 4) flush(g, th);
-  }
+  });
+  counts[a] += total;
 }
 
 /// Canonical order: tests i's coordinates against the run [b, e); left-packs the candidates
 /// with j > i into the partner buffer (np of them so far) and returns the accepted ones of any
-/// index (i itself included), whose number is countiac(i) + 1.
+/// index (i itself included), whose number is countiac(i) + 1. Branch-free like test_run_any.
 template <int Dim>
 inline int test_run_canonical(const Grid<Dim>& g, Thread<Dim>& th, const __m256d* xi, int i, int b,
                               int e, int& np) {
@@ -145,30 +163,52 @@ inline int test_run_canonical(const Grid<Dim>& g, Thread<Dim>& th, const __m256d
   const __m128i iv = _mm_set1_epi32(i);
   int accepted = 0;
   th.reserve_partners(np + (e - b) + 8);
-  for (; b < e; b += 4) {
+  double* pdx[Dim];
+  for (int d = 0; d < Dim; ++d) pdx[d] = th.pdx[d].data();
+  double* pr2 = th.pr2.data();
+  int* pj = th.pj.data();
+  blocks(b, e, [&](int k, int lanes) {
     __m256d dx[Dim];
-    for (int d = 0; d < Dim; ++d) dx[d] = _mm256_sub_pd(xi[d], _mm256_loadu_pd(g.xs[d] + b));
-    __m256d r2 = _mm256_mul_pd(dx[0], dx[0]);
-    for (int d = 1; d < Dim; ++d) r2 = _mm256_add_pd(r2, _mm256_mul_pd(dx[d], dx[d]));
-    const int all = _mm256_movemask_pd(_mm256_cmp_pd(r2, tv, _CMP_LT_OQ)) & live_lanes(b, e);
-    if (!all) continue;
+    const __m256d r2 = distance4(g, xi, k, dx);
+    const int all = _mm256_movemask_pd(_mm256_cmp_pd(r2, tv, _CMP_LT_OQ)) & lanes;
     accepted += __builtin_popcount(all);
-    const __m128i ids = _mm_loadu_si128(reinterpret_cast<const __m128i*>(g.id + b));
+    const __m128i ids = _mm_loadu_si128(reinterpret_cast<const __m128i*>(g.id + k));
     const int mask = all & _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(ids, iv)));
-    if (!mask) continue;
-    const __m256i p64 = _mm256_load_si256(reinterpret_cast<const __m256i*>(kPack.perm64[mask]));
-    const __m256i p32 = _mm256_load_si256(reinterpret_cast<const __m256i*>(kPack.perm32[mask]));
-    for (int d = 0; d < Dim; ++d)
-      _mm256_storeu_pd(th.pdx[d].data() + np,
-                       _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(dx[d]), p64)));
-    _mm256_storeu_pd(th.pr2.data() + np,
-                     _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(r2), p64)));
-    _mm_storeu_si128(
-        reinterpret_cast<__m128i*>(th.pj.data() + np),
-        _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(_mm256_castsi128_si256(ids), p32)));
+    for (int d = 0; d < Dim; ++d) _mm256_storeu_pd(pdx[d] + np, pack64(dx[d], mask));
+    _mm256_storeu_pd(pr2 + np, pack64(r2, mask));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(pj + np), pack32(ids, mask));
     np += __builtin_popcount(mask);
-  }
+  });
   return accepted;
+}
+
+/// Canonical order: one particle's np partners into the batch in order of j. Each partner's
+/// place is its rank, the number of partners with a smaller j (8 compared at once), so the sort
+/// has no data-dependent branch; many partners (a dense clump) go through the insertion sort.
+template <int Dim, class Flush>
+inline void append_ranked(Thread<Dim>& th, int i, int np, Flush&& flush) {
+  constexpr int kRankMax = 64;
+  if (np > kRankMax) {
+    append_sorted(th, i, np, flush);
+    return;
+  }
+  if (th.count + np > kBatch) flush();
+  int* pj = th.pj.data();
+  for (int k = np; k < np + 8; ++k) pj[k] = 0x7fffffff;  // never smaller than a j
+  const int c = th.count;
+  for (int k = 0; k < np; ++k) {
+    const __m256i jk = _mm256_set1_epi32(pj[k]);
+    int rank = 0;
+    for (int m = 0; m < np; m += 8)
+      rank += __builtin_popcount(_mm256_movemask_ps(_mm256_castsi256_ps(
+          _mm256_cmpgt_epi32(jk, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(pj + m))))));
+    const int dst = c + rank;
+    th.I[dst] = i;
+    th.J[dst] = pj[k];
+    for (int d = 0; d < Dim; ++d) th.dx[d][dst] = th.pdx[d][k];
+    th.r2[dst] = th.pr2[k];
+  }
+  th.count = c + np;
 }
 
 #else  // the baseline instruction set: the same loops, one candidate at a time
@@ -295,7 +335,11 @@ void search_canonical(const Grid<Dim>& g, Thread<Dim>& th, int i0, int i1, int* 
       accepted += test_run_canonical(g, th, xi, i, b, e, np);
     }
     countiac[i] = accepted - 1;  // i itself is in its own cell at distance 0
+#if CELL_LIST_AVX2
+    append_ranked(th, i, np, do_flush);
+#else
     append_sorted(th, i, np, do_flush);
+#endif
   }
   if (th.count) flush(g, th);
   th.candidates += candidates;
