@@ -31,6 +31,8 @@ option(BGRID_ENABLE_OPENMP "Parallelise the pair finder with OpenMP" ON)
 option(BGRID_BUILD_TESTS "Build the test suites and register them with CTest" ON)
 option(BGRID_BUILD_BENCHMARKS "Build the benchmark executables" ON)
 option(BGRID_NATIVE "Compile for the build machine (-march=native); results do not depend on it" OFF)
+set(BGRID_SANITIZE "" CACHE STRING
+  "Sanitizers to build with, a list for -fsanitize= (e.g. address,undefined); empty: none")
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -20,3 +20,20 @@ add_library(bgrid_native INTERFACE)
 if(BGRID_NATIVE)
   target_compile_options(bgrid_native INTERFACE $<$<COMPILE_LANGUAGE:CXX,Fortran>:-march=native>)
 endif()
+
+# bgrid_sanitize: the sanitizers of BGRID_SANITIZE (a list for -fsanitize=, e.g.
+# address,undefined), for the C++ core and every Fortran target, which also get -fcheck=all
+# (bounds, pointers, loop counts). A finding stops the program with a non-zero status
+# (-fno-sanitize-recover=all), so that it fails its test. Every target links bgrid_warnings or
+# bgrid_exact_fp, so both carry it: executables get the runtime at link time as well.
+add_library(bgrid_sanitize INTERFACE)
+if(BGRID_SANITIZE)
+  string(REPLACE ";" "," bgrid_sanitizers "${BGRID_SANITIZE}")
+  target_compile_options(bgrid_sanitize INTERFACE
+    $<$<COMPILE_LANGUAGE:CXX,Fortran>:-fsanitize=${bgrid_sanitizers} -fno-sanitize-recover=all
+                                      -fno-omit-frame-pointer>
+    $<$<AND:$<COMPILE_LANGUAGE:Fortran>,$<Fortran_COMPILER_ID:GNU>>:-fcheck=all>)
+  target_link_options(bgrid_sanitize INTERFACE -fsanitize=${bgrid_sanitizers})
+endif()
+target_link_libraries(bgrid_warnings INTERFACE bgrid_sanitize)
+target_link_libraries(bgrid_exact_fp INTERFACE bgrid_sanitize)
