@@ -12,6 +12,11 @@ set(BGRID_DROPIN_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/bgrid/dropin)
 # In the package bgrid::bgrid is the shared library and bgrid::bgrid_static the static one.
 set_target_properties(bgrid PROPERTIES EXPORT_NAME bgrid_static)
 set_target_properties(bgrid_shared PROPERTIES EXPORT_NAME bgrid)
+# libbgrid_fortran.so needs libbgrid.so, installed beside it: $ORIGIN finds it there from any
+# prefix, since a program's own runpath does not serve the libraries it loads.
+if(TARGET bgrid_fortran_shared)
+  set_target_properties(bgrid_fortran_shared PROPERTIES INSTALL_RPATH "$ORIGIN")
+endif()
 
 install(TARGETS bgrid bgrid_shared bgrid_fortran bgrid_fortran_shared bgrid_dropin
   EXPORT bgridTargets
