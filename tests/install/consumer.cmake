@@ -9,8 +9,10 @@
 #                  modern-Fortran example with the README's gfortran line (pkg-config bgrid-fortran)
 #
 # The Liu & Liu program is legacy_sph without its direct_find.f and link_list.f, built for the
-# book shock tube; every program's output files must equal the golden files of the legacy
-# direct_find, byte for byte.
+# book shock tube, in one folder, with a .f90, a .for and a .F source beside the .f ones; every
+# program's output files must equal the golden files of the legacy direct_find, byte for byte.
+# The programs built with the README's lines run from an empty environment (env -i
+# PATH=/usr/bin:/bin), so they must find libbgrid.so in the temporary prefix by themselves.
 #
 #   cmake -DMODE=... -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK=... -P consumer.cmake
 cmake_minimum_required(VERSION 3.25)
@@ -20,54 +22,11 @@ foreach(v MODE BUILD_DIR SOURCE_DIR WORK)
   endif()
 endforeach()
 
-function(run what)
-  cmake_parse_arguments(PARSE_ARGV 1 a "" "DIR;INPUT" "COMMAND")
-  set(extra "")
-  if(a_INPUT)
-    list(APPEND extra INPUT_FILE ${a_INPUT})
-  endif()
-  execute_process(COMMAND ${a_COMMAND} WORKING_DIRECTORY ${a_DIR} RESULT_VARIABLE status
-                  OUTPUT_VARIABLE out ERROR_VARIABLE out ${extra})
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${status}):\n${a_COMMAND}\n${out}")
-  endif()
-  set(output "${out}" PARENT_SCOPE)
-endfunction()
-
-# snippet(<name> <file>): writes the code block that follows "<!-- snippet: name -->" in README.md.
-function(snippet name file)
-  file(READ ${SOURCE_DIR}/README.md text)
-  string(FIND "${text}" "<!-- snippet: ${name} -->\n" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "README.md has no snippet '${name}'")
-  endif()
-  string(SUBSTRING "${text}" ${at} -1 text)
-  string(FIND "${text}" "\n```" open)
-  math(EXPR open "${open} + 4")
-  string(SUBSTRING "${text}" ${open} -1 text)
-  string(FIND "${text}" "\n" eol)            # the rest of the fence line (the language)
-  math(EXPR eol "${eol} + 1")
-  string(SUBSTRING "${text}" ${eol} -1 text)
-  string(FIND "${text}" "\n```" close)
-  if(close EQUAL -1)
-    message(FATAL_ERROR "README.md: snippet '${name}' is not closed")
-  endif()
-  math(EXPR close "${close} + 1")
-  string(SUBSTRING "${text}" 0 ${close} text)
-  file(WRITE ${file} "${text}")
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/common.cmake)
 
 file(REMOVE_RECURSE ${WORK})
 set(prefix ${WORK}/prefix)
-run("cmake --install" DIR ${BUILD_DIR} COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-foreach(f include/bgrid/bgrid.h include/bgrid/bgrid.fi share/bgrid/dropin/direct_find.f
-          share/bgrid/dropin/own_kernel/link_list.f lib/pkgconfig/bgrid.pc lib/cmake/bgrid/bgridConfig.cmake
-          lib/cmake/bgrid/bgridConfigVersion.cmake lib/libbgrid.a lib/libbgrid.so lib/libbgrid_fortran.a
-          lib/libbgrid_fortran.so)
-  if(NOT EXISTS ${prefix}/${f})
-    message(FATAL_ERROR "the install lacks ${f}")
-  endif()
-endforeach()
+install_bgrid(${prefix})
 file(GLOB_RECURSE mods ${prefix}/include/bgrid/*/bgrid.mod)
 if(NOT mods)
   message(FATAL_ERROR "the install lacks include/bgrid/<compiler>-<version>/bgrid.mod")
@@ -79,19 +38,25 @@ foreach(mod IN LISTS mods)
   endif()
 endforeach()
 
-# The Liu & Liu program: its sources and the book shock tube's param.inc, once for the drop-in
-# and once for its own-kernel variant.
+# The Liu & Liu program in one folder: its sources (three of them as .f90, .for and .F) and the
+# book shock tube's param.inc, once for the drop-in and once for its own-kernel variant.
 set(program ${WORK}/sph)
 set(own ${WORK}/sph_own_kernel)
-file(GLOB sources ${SOURCE_DIR}/legacy_sph/src/*.f ${SOURCE_DIR}/legacy_sph/src/*.inc)
+legacy_sph_files(main routines includes)
 foreach(dir ${program} ${own})
-  file(COPY ${sources} ${SOURCE_DIR}/legacy_sph/scenes/shock_tube/param.inc DESTINATION ${dir})
+  copy_routines(${dir})
+  file(COPY ${main} ${includes} ${SOURCE_DIR}/legacy_sph/scenes/shock_tube/param.inc
+       DESTINATION ${dir})
 endforeach()
 set(example ${WORK}/neighbours)
 file(MAKE_DIRECTORY ${example})
 snippet(modern-fortran ${example}/neighbours.f90)
-set(ENV{LD_LIBRARY_PATH} ${prefix}/lib)
-# The runs to check, "<program>|<scene>|<steps>": each must write its scene's golden files.
+# The programs built with the README's lines must find libbgrid.so by themselves: nothing of the
+# environment that ctest gives (LD_LIBRARY_PATH, ...) reaches them, at build or at run time.
+unset(ENV{LD_LIBRARY_PATH})
+set(fresh env -i PATH=/usr/bin:/bin)
+# The runs to check, "<program>|<scene>|<steps>[|<environment>...]": each must write its scene's
+# golden files. A program runs in ${fresh}, plus the variables its entry names.
 set(runs "")
 
 if(MODE STREQUAL cmake)
@@ -105,8 +70,13 @@ if(MODE STREQUAL cmake)
   endif()
   file(WRITE ${own}/CMakeLists.txt "${own_text}")
   foreach(dir ${program} ${own})
+    # No CMAKE_BUILD_TYPE: the README's CMakeLists.txt must choose Release by itself.
     run("configure ${dir}" DIR ${dir} COMMAND ${CMAKE_COMMAND} -S . -B build
-        -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+        -DCMAKE_PREFIX_PATH=${prefix})
+    file(STRINGS ${dir}/build/CMakeCache.txt type REGEX "^CMAKE_BUILD_TYPE:")
+    if(NOT type MATCHES "=Release$")
+      message(FATAL_ERROR "configured without a build type, ${dir} has ${type}, not Release")
+    endif()
     run("build ${dir}" DIR ${dir} COMMAND ${CMAKE_COMMAND} --build build)
     list(APPEND runs "${dir}/build/sph|shock_tube|40")
   endforeach()
@@ -142,12 +112,13 @@ elseif(MODE STREQUAL makefile)
     run("make ${dir}" DIR ${dir} COMMAND make)
     list(APPEND runs "${dir}/sph|shock_tube|40")
   endforeach()
-  # legacy_sph's own plain Makefile builds its bgrid variants through pkg-config too.
-  file(COPY ${SOURCE_DIR}/legacy_sph/src ${SOURCE_DIR}/legacy_sph/scenes
-            ${SOURCE_DIR}/legacy_sph/Makefile DESTINATION ${WORK}/legacy_sph)
+  # legacy_sph's own plain Makefile builds its bgrid variants through pkg-config too. It links
+  # without an rpath, so its programs run with LD_LIBRARY_PATH.
+  file(COPY ${SOURCE_DIR}/legacy_sph DESTINATION ${WORK} PATTERN build EXCLUDE)
   run("make bgrid" DIR ${WORK}/legacy_sph COMMAND make -j2 bgrid)
-  list(APPEND runs "${WORK}/legacy_sph/build/bin/shock_tube_bgrid|shock_tube|40"
-                   "${WORK}/legacy_sph/build/bin/shear_cavity_bgrid|shear_cavity|500")
+  set(ld LD_LIBRARY_PATH=${prefix}/lib)
+  list(APPEND runs "${WORK}/legacy_sph/build/bin/shock_tube_bgrid|shock_tube|40|${ld}"
+                   "${WORK}/legacy_sph/build/bin/shear_cavity_bgrid|shear_cavity|500|${ld}")
   snippet(modern-fortran-pkg-config ${example}/build.sh)
   run("build the example" DIR ${example} COMMAND sh ${example}/build.sh)
   set(neighbours ${example}/neighbours)
@@ -162,11 +133,17 @@ foreach(entry IN LISTS runs)
   list(GET entry 0 p)
   list(GET entry 1 scene)
   list(GET entry 2 steps)
+  set(environment "")
+  list(LENGTH entry n)
+  if(n GREATER 3)
+    list(SUBLIST entry 3 -1 environment)
+  endif()
   math(EXPR k "${k} + 1")
   set(dir ${WORK}/run${k})
   file(MAKE_DIRECTORY ${dir})
   file(WRITE ${dir}/stdin.txt "${steps}\n0\n")
-  run("the book ${scene} with ${p}" DIR ${dir} COMMAND ${p} INPUT ${dir}/stdin.txt)
+  run("the book ${scene} with ${p}" DIR ${dir} INPUT ${dir}/stdin.txt
+      COMMAND ${fresh} ${environment} ${p})
   file(GLOB golden RELATIVE ${SOURCE_DIR}/tests/legacy/golden/${scene}
        ${SOURCE_DIR}/tests/legacy/golden/${scene}/*.dat)
   foreach(f IN LISTS golden)
@@ -180,7 +157,7 @@ foreach(entry IN LISTS runs)
   message(STATUS "${scene}, ${steps} steps, ${p}: ${nfiles} files the same as the golden ones")
 endforeach()
 
-run("the modern-Fortran example" DIR ${example} COMMAND ${neighbours})
+run("the modern-Fortran example" DIR ${example} COMMAND ${fresh} ${neighbours})
 if(NOT output MATCHES "^[0-9]+ pairs, [0-9.]+ per particle")
   message(FATAL_ERROR "unexpected output of the example: ${output}")
 endif()
