@@ -170,11 +170,12 @@ endfunction()
 # Options of every legacy_sph target: -O2 (outside Debug builds) and no FMA contraction
 # (bgrid_exact_fp), so that results are reproducible bit for bit, and -Wall (bgrid_warnings).
 # The spec's argument lists carry arguments that some routines do not use (w in art_visc, s and
-# e in time_integration, ...); they stay for interface compatibility, so that warning alone is off.
+# e in time_integration, ...); they stay for interface compatibility, so that warning alone is off
+# (gfortran's; flang-new takes no -W option but -Werror).
 function(_legacy_sph_options target scope)
   target_compile_options(${target} ${scope}
     $<$<AND:$<COMPILE_LANGUAGE:Fortran>,$<NOT:$<CONFIG:Debug>>>:-O2>
-    $<$<COMPILE_LANGUAGE:Fortran>:-Wno-unused-dummy-argument>)
+    $<$<AND:$<COMPILE_LANGUAGE:Fortran>,$<Fortran_COMPILER_ID:GNU>>:-Wno-unused-dummy-argument>)
   target_link_libraries(${target} ${scope} bgrid_exact_fp bgrid_warnings)
 endfunction()
 

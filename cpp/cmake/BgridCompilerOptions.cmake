@@ -1,11 +1,13 @@
 # Compiler options shared by every bgrid target, carried by interface targets rather than
 # directory-wide flags, so that each target states what it needs.
 
-# bgrid_warnings: -Wall -Wextra for C++, -Wall for Fortran. Warnings are kept clean.
+# bgrid_warnings: -Wall -Wextra -Wpedantic -Wshadow for C++, -Wall for gfortran. Warnings are
+# kept clean. flang-new (LLVMFlang) accepts no warning option but -Werror and reports every
+# other one as unused, so the Fortran -Wall is gfortran's only.
 add_library(bgrid_warnings INTERFACE)
 target_compile_options(bgrid_warnings INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wshadow>
-  $<$<COMPILE_LANGUAGE:Fortran>:-Wall>)
+  $<$<AND:$<COMPILE_LANGUAGE:Fortran>,$<Fortran_COMPILER_ID:GNU>>:-Wall>)
 
 # bgrid_exact_fp: no contraction of a*b+c into an FMA, so that the C++ kernels and the Fortran
 # kernel round every operation the same way. Every target whose results are compared bit for bit

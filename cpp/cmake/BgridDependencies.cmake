@@ -10,9 +10,9 @@ macro(bgrid_require found what package)
   endif()
 endmacro()
 
-if(NOT CMAKE_Fortran_COMPILER_ID STREQUAL "GNU")
-  message(WARNING "bgrid is tested with gfortran (Debian package gfortran); "
-                  "${CMAKE_Fortran_COMPILER_ID} is untested.")
+if(NOT CMAKE_Fortran_COMPILER_ID MATCHES "^(GNU|LLVMFlang)$")
+  message(WARNING "bgrid is tested with gfortran (Debian package gfortran) and flang-new 16 "
+                  "(flang-16); ${CMAKE_Fortran_COMPILER_ID} is untested.")
 endif()
 
 find_package(Eigen3 3.3 QUIET NO_MODULE)
