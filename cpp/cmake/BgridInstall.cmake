@@ -18,7 +18,12 @@ if(TARGET bgrid_fortran_shared)
   set_target_properties(bgrid_fortran_shared PROPERTIES INSTALL_RPATH "$ORIGIN")
 endif()
 
-install(TARGETS bgrid bgrid_shared bgrid_fortran bgrid_fortran_shared bgrid_dropin
+# Module bgrid only where the Fortran compiler could build it (fortran/CMakeLists.txt).
+set(bgrid_install_targets bgrid bgrid_shared bgrid_dropin)
+if(BGRID_FORTRAN_MODULE)
+  list(APPEND bgrid_install_targets bgrid_fortran bgrid_fortran_shared)
+endif()
+install(TARGETS ${bgrid_install_targets}
   EXPORT bgridTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -32,8 +37,10 @@ install(FILES ${PROJECT_BINARY_DIR}/cpp/include/bgrid/version.h
               ${PROJECT_SOURCE_DIR}/fortran/bgrid.fi
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bgrid)
 # bgrid.fi also beside bgrid.mod, so that one -I serves both forms.
-install(FILES ${BGRID_FORTRAN_MODULE_DIR}/bgrid.mod ${PROJECT_SOURCE_DIR}/fortran/bgrid.fi
-  DESTINATION ${BGRID_FORTRAN_MODULE_INSTALL_DIR})
+if(BGRID_FORTRAN_MODULE)
+  install(FILES ${BGRID_FORTRAN_MODULE_DIR}/bgrid.mod ${PROJECT_SOURCE_DIR}/fortran/bgrid.fi
+    DESTINATION ${BGRID_FORTRAN_MODULE_INSTALL_DIR})
+endif()
 install(DIRECTORY ${BGRID_DROPIN_DIR}/ DESTINATION ${BGRID_DROPIN_INSTALL_DIR}
   FILES_MATCHING PATTERN "*.f")
 
@@ -55,7 +62,11 @@ set(BGRID_PC_LIBS_PRIVATE "-lm -lpthread")
 if(BGRID_ENABLE_OPENMP)
   set(BGRID_PC_LIBS_PRIVATE "-lgomp ${BGRID_PC_LIBS_PRIVATE}")
 endif()
-foreach(pc bgrid bgrid-fortran)
+set(bgrid_pc_files bgrid)
+if(BGRID_FORTRAN_MODULE)
+  list(APPEND bgrid_pc_files bgrid-fortran)
+endif()
+foreach(pc IN LISTS bgrid_pc_files)
   configure_file(${CMAKE_CURRENT_LIST_DIR}/${pc}.pc.in ${PROJECT_BINARY_DIR}/${pc}.pc @ONLY)
   install(FILES ${PROJECT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endforeach()
