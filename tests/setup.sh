@@ -24,9 +24,10 @@ build_dir=${BGRID_BUILD_DIR:-$source_dir/build}
 jobs=$(nproc 2>/dev/null || echo 2)
 
 # What bgrid needs from Debian: compilers and CMake, Eigen, GoogleTest, nanoflann (the benchmark
-# peer), gnuplot (figures), xmllint (VTK checks), valgrind (leak checks), pkg-config (install test).
+# peer), gnuplot (figures), xmllint (VTK checks), valgrind (leak checks), pkg-config (install test),
+# flang-16 (the second Fortran compiler of the flang tests).
 packages=(cmake make g++ gfortran pkg-config libeigen3-dev googletest libgtest-dev
-  libnanoflann-dev gnuplot-nox libxml2-utils valgrind)
+  libnanoflann-dev gnuplot-nox libxml2-utils valgrind flang-16)
 
 missing=()
 for p in "${packages[@]}"; do
