@@ -28,8 +28,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(BGRID_ENABLE_OPENMP "Parallelise the pair finder with OpenMP" ON)
-option(BGRID_BUILD_TESTS "Build the test suites and register them with CTest" ON)
-option(BGRID_BUILD_BENCHMARKS "Build the benchmark executables" ON)
+# Tests and benchmarks are on by default only in bgrid's own build: a project that adds bgrid
+# with add_subdirectory (or FetchContent) gets the libraries, and needs neither GoogleTest nor
+# nanoflann nor gnuplot.
+option(BGRID_BUILD_TESTS "Build the test suites and register them with CTest"
+       ${PROJECT_IS_TOP_LEVEL})
+option(BGRID_BUILD_BENCHMARKS "Build the benchmark executables" ${PROJECT_IS_TOP_LEVEL})
 option(BGRID_NATIVE "Compile for the build machine (-march=native); results do not depend on it" OFF)
 set(BGRID_SANITIZE "" CACHE STRING
   "Sanitizers to build with, a list for -fsanitize= (e.g. address,undefined); empty: none")

@@ -28,3 +28,13 @@ foreach(mode cmake makefile)
   set_tests_properties(install.real_layout_${mode} PROPERTIES TIMEOUT 300 RESOURCE_LOCK install)
 endforeach()
 
+# bgrid added with add_subdirectory by a project on a machine view without GoogleTest and
+# nanoflann: its tests and benchmarks stay off, and bgrid::bgrid and bgrid::fortran link and run
+# (subdirectory_consumer.cmake).
+add_test(NAME install.add_subdirectory_consumer
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/subdirectory_consumer
+          -DCXX=${CMAKE_CXX_COMPILER} -DFortran=${CMAKE_Fortran_COMPILER}
+          -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/subdirectory_consumer.cmake)
+set_tests_properties(install.add_subdirectory_consumer PROPERTIES TIMEOUT 900)
