@@ -427,14 +427,20 @@ Status PairFinder::set_threads(int threads) noexcept {
 }
 
 Status PairFinder::find(const Particles& particles, int skf, PairList& out) noexcept {
+  // divisions_used() reports the last successful call: a call that fails after its grid was
+  // built (too small arrays, out of memory) puts back the divisions it replaced.
+  const std::array<int, 3> last_used = impl_->used;
+  Status s;
   try {
-    return impl_->find(particles, skf, out);
+    s = impl_->find(particles, skf, out);
   } catch (const std::bad_alloc&) {
-    return impl_->fail(Status::kOutOfMemory, "out of memory (the finder holds %.0f bytes)",
-                       impl_->bytes());
+    s = impl_->fail(Status::kOutOfMemory, "out of memory (the finder holds %.0f bytes)",
+                    impl_->bytes());
   } catch (...) {
-    return impl_->fail(Status::kInternalError, "internal error");
+    s = impl_->fail(Status::kInternalError, "internal error");
   }
+  if (s != Status::kOk) impl_->used = last_used;
+  return s;
 }
 
 const char* PairFinder::last_error() const noexcept {
