@@ -638,10 +638,10 @@ SetSpec random_set(int dim, int n, bool per_particle_h, int skf, unsigned seed) 
 }
 
 // n grows and shrinks (1e5 -> 10 -> 1e5), dim changes (3 -> 1 -> 2 -> 3 ...), and nh switches
-// between 1 and n, all on one finder.
+// between 1 and n, all on one finder with `threads` OpenMP threads (0: 1 and 2 in turn, from one
+// large set to the next).
 void run_reuse_sequence(bool c_api, int threads) {
   AnyFinder finder(c_api);
-  ASSERT_EQ(finder.set_threads(threads), BGRID_OK);
   const SetSpec steps[] = {
       random_set(3, 100000, false, 1, 1), random_set(1, 10, true, 2, 2),
       random_set(2, 100000, true, 3, 3),  random_set(3, 10, false, 1, 4),
@@ -651,8 +651,10 @@ void run_reuse_sequence(bool c_api, int threads) {
   };
   int step = 0;
   for (const SetSpec& spec : steps) {
+    const int t = threads > 0 ? threads : 1 + (step / 2) % 2;
+    ASSERT_EQ(finder.set_threads(t), BGRID_OK);
     check_reused_call(finder, spec,
-                      std::string(c_api ? "C" : "C++") + " API, " + std::to_string(threads) +
+                      std::string(c_api ? "C" : "C++") + " API, " + std::to_string(t) +
                           " threads, step " + std::to_string(++step) + ": " +
                           describe(spec, spec.n));
     if (::testing::Test::HasFatalFailure()) return;
@@ -667,17 +669,18 @@ TEST(Reuse, GrowShrinkAndSwitchDimensionAndHFormOnTwoThreads) {
   run_reuse_sequence(false, 2);
 }
 
-TEST(Reuse, GrowShrinkAndSwitchDimensionAndHFormThroughTheCApi) {
-  run_reuse_sequence(true, 2);
+TEST(Reuse, GrowShrinkAndSwitchDimensionAndHFormAndThreadsThroughTheCApi) {
+  run_reuse_sequence(true, 0);
 }
 
 // A failed call, then a good one, for every kind of failure, on large sets (the parallel scan
 // of the coordinates) and small ones: the failure writes nothing and names the right particle,
 // and the next call succeeds with an empty message and the oracle's pairs.
-void run_failures_then_good_calls(bool c_api) {
+void run_failures_then_good_calls(bool c_api, int big_n) {
   AnyFinder finder(c_api);
   ASSERT_EQ(finder.set_threads(2), BGRID_OK);
-  const SetSpec big = random_set(2, 100000, true, 1, 21);
+  const SetSpec big = random_set(2, big_n, true, 1, 21);
+  const int bad = big_n / 9 * 7 + 1, bad_h = big_n / 2 + 3;
   const SetSpec small = random_set(3, 10, false, 2, 22);
   check_reused_call(finder, big, "first good call");
 
@@ -690,11 +693,11 @@ void run_failures_then_good_calls(bool c_api) {
   std::vector<Failure> failures;
   {
     SetSpec s = big;
-    s.bad_particle = 77778;
+    s.bad_particle = bad;
     s.bad_axis = 2;
     s.bad_value = kNaN;
-    failures.push_back(
-        {"NaN in a large set", s, BGRID_ERROR_NONFINITE_COORDINATE, "particle 77778: x(2) is NaN"});
+    failures.push_back({"NaN in a large set", s, BGRID_ERROR_NONFINITE_COORDINATE,
+                        "particle " + std::to_string(bad) + ": x(2) is NaN"});
     s = small;
     s.bad_particle = 10;
     s.bad_axis = 3;
@@ -725,10 +728,11 @@ void run_failures_then_good_calls(bool c_api) {
   // An h that is not positive, at a particle of a large set, then a NaN h, then a good call.
   {
     PointSet s = make_points(big);
-    s.h[54321] = -1.0;
+    s.h[bad_h - 1] = -1.0;
     GuardedOutput out(s.dim, s.n, 4 * s.n);
     EXPECT_EQ(finder.find(s, 1, out), BGRID_ERROR_INVALID_SMOOTHING_LENGTH);
-    EXPECT_EQ(finder.last_error(), "particle 54322: h = -1 is not positive");
+    EXPECT_EQ(finder.last_error(),
+              "particle " + std::to_string(bad_h) + ": h = -1 is not positive");
     EXPECT_TRUE(out.untouched());
     s.h = {kNaN};
     EXPECT_EQ(finder.find(s, 1, out), BGRID_ERROR_INVALID_SMOOTHING_LENGTH);
@@ -752,9 +756,11 @@ void run_failures_then_good_calls(bool c_api) {
     check_reused_call(finder, small, "good call after bad arguments");
   }
 
-  // Too small arrays on the large set: the required count, nothing past the capacity; then the
-  // small set with exact arrays, then the large one with exact arrays.
+  // Too small arrays on the large set: the required count, nothing past the capacity, and the
+  // divisions of the last successful call (the small one) still reported; then the small set
+  // with exact arrays, then the large one with exact arrays.
   {
+    const std::array<int, 3> used_before = finder.divisions_used();
     const PointSet s = make_points(big);
     const PairListData want = reference(s, big.skf, true, big.seed);
     GuardedOutput out(s.dim, s.n, want.niac / 2);
@@ -762,6 +768,7 @@ void run_failures_then_good_calls(bool c_api) {
     EXPECT_EQ(out.niac, want.niac);
     EXPECT_EQ(out.damaged_guard(), "");
     EXPECT_NE(finder.last_error(), "");
+    EXPECT_EQ(finder.divisions_used(), used_before) << "an overflow is not a successful call";
     check_reused_call(finder, small, "good small call after an overflow");
     check_reused_call(finder, big, "good large call after an overflow");
   }
@@ -780,12 +787,14 @@ void run_failures_then_good_calls(bool c_api) {
   }
 }
 
+// 1e5 particles take the parallel scan of the coordinates (from 50,000) and search; through the
+// C API, whose layer adds only the niac check, 25,000 (the parallel search) suffice.
 TEST(Reuse, FailedCallsLeaveNothingForTheNext) {
-  run_failures_then_good_calls(false);
+  run_failures_then_good_calls(false, 100000);
 }
 
 TEST(Reuse, FailedCallsLeaveNothingForTheNextThroughTheCApi) {
-  run_failures_then_good_calls(true);
+  run_failures_then_good_calls(true, 25000);
 }
 
 }  // namespace
