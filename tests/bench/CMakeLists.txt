@@ -116,6 +116,15 @@ if(BGRID_BUILD_TESTS)
     set_tests_properties(bench.${section}_smoke PROPERTIES
       FIXTURES_SETUP bench_tables RESOURCE_LOCK bench_smoke TIMEOUT 300)
   endforeach()
+  # The cell list's scalar loops (the AVX2 ones run in the smoke runs above wherever the CPU has
+  # AVX2), verified against bgrid on the quick sets of every dimension.
+  foreach(dim 1 2 3)
+    add_test(NAME bench.cell_scalar_${dim}d_smoke
+      COMMAND bgrid_bench_pairs_${dim}d --quick --cell-scalar --methods cell_any,cell_canonical
+              --pairs ${CMAKE_CURRENT_BINARY_DIR}/cell_scalar_${dim}d.txt --sweep
+              ${CMAKE_CURRENT_BINARY_DIR}/cell_scalar_${dim}d_sweep.txt)
+    set_tests_properties(bench.cell_scalar_${dim}d_smoke PROPERTIES TIMEOUT 120)
+  endforeach()
   add_test(NAME bench.plots_smoke
     COMMAND ${run_all} --quick --results ${smoke}/results --work ${smoke}/work
             ${PROJECT_BINARY_DIR} plots)

@@ -519,8 +519,33 @@ CellStatus CellList<Dim>::find(int n, const double* x, double h, CellOrder order
   if (ncp > 4 * static_cast<std::int64_t>(n) + 65536) return CellStatus::kTooManyCells;
   for (int d = 0; d < 3; ++d) m.cells[d] = nc[d];
   g.ncp = static_cast<int>(ncp);
-  g.s1 = Dim >= 2 ? nc[0] + 2 : 0;
-  g.s2 = Dim == 3 ? (nc[0] + 2) * (nc[1] + 2) : 0;
+  // The cells are numbered along the axis on which the particles' own order moves fastest
+  // first, then the next: the canonical search visits the particles in their order, and its
+  // stencils then follow memory. The stencil is symmetric, so any numbering of the axes is
+  // correct. Measured on the first 4096 steps from a particle to the next: the axis whose cell
+  // changes most often comes first (a shuffled order keeps x, y, z).
+  int ax[3] = {0, 1, 2};
+  {
+    int same[3] = {0, 0, 0};
+    const int steps = std::min(n - 1, 4096);
+    for (int i = 0; i < steps; ++i)
+      for (int d = 0; d < Dim; ++d) {
+        const double* a = x + static_cast<std::size_t>(i) * Dim;
+        same[d] +=
+            static_cast<int>((a[d] - lo[d]) * inv) == static_cast<int>((a[Dim + d] - lo[d]) * inv);
+      }
+    std::stable_sort(ax, ax + Dim, [&](int p, int q) { return same[p] < same[q]; });
+  }
+  int stride[3] = {0, 0, 0};  // per physical axis
+  {
+    int s = 1;
+    for (int k = 0; k < Dim; ++k) {
+      stride[ax[k]] = s;
+      s *= nc[ax[k]] + 2;
+    }
+  }
+  g.s1 = Dim >= 2 ? stride[ax[1]] : 0;
+  g.s2 = Dim == 3 ? stride[ax[2]] : 0;
 
   // The arrays keep their size from call to call; 4 entries of padding after the sorted copies
   // let the 4-wide loads of a run's last block stay inside them.
@@ -545,9 +570,8 @@ CellStatus CellList<Dim>::find(int n, const double* x, double h, CellOrder order
     std::memset(ht, 0, sizeof(int) * ncp);
     for (int i = b; i < e; ++i) {
       const double* xi = x + static_cast<std::size_t>(i) * Dim;
-      int c = static_cast<int>((xi[0] - lo[0]) * inv) + 1;
-      if (Dim >= 2) c += (static_cast<int>((xi[1] - lo[1]) * inv) + 1) * g.s1;
-      if (Dim == 3) c += (static_cast<int>((xi[2] - lo[2]) * inv) + 1) * g.s2;
+      int c = 0;
+      for (int d = 0; d < Dim; ++d) c += (static_cast<int>((xi[d] - lo[d]) * inv) + 1) * stride[d];
       cellp[i] = c;
       ++ht[c];
     }

@@ -279,7 +279,8 @@ inline int test_run_canonical(const Grid<Dim>& g, Thread<Dim>& th, const double*
 template <int Dim>
 void search_any(const Grid<Dim>& g, Thread<Dim>& th, int c0, int c1) {
   int lo[9], hi[9];
-  const int runs = Stencil<Dim>::half(g, lo, hi);
+  Stencil<Dim>::half(g, lo, hi);
+  constexpr int runs = Dim == 1 ? 0 : (Dim == 2 ? 1 : 4);  // a constant: the loops unroll
   double candidates = 0.0;
   for (int c = c0; c < c1; ++c) {
     const int k0 = g.start[c], k1 = g.start[c + 1];
@@ -316,7 +317,8 @@ void search_any(const Grid<Dim>& g, Thread<Dim>& th, int c0, int c1) {
 template <int Dim>
 void search_canonical(const Grid<Dim>& g, Thread<Dim>& th, int i0, int i1, int* countiac) {
   int lo[9], hi[9];
-  const int runs = Stencil<Dim>::full(g, lo, hi);
+  Stencil<Dim>::full(g, lo, hi);
+  constexpr int runs = Dim == 1 ? 1 : (Dim == 2 ? 3 : 9);  // a constant: the loops unroll
   double candidates = 0.0;
   auto do_flush = [&] { flush(g, th); };
   for (int i = i0; i < i1; ++i) {
