@@ -112,7 +112,10 @@ struct Config {
 Config draw_config(Rng& rng, int dim, int n) {
   Config c;
   c.threads = static_cast<int>(rng.pick({1, 1, 2, 2, 0}));
-  const int how = static_cast<int>(rng.integer(0, 6));
+  int how = static_cast<int>(rng.integer(0, 6));
+  // Few cells make the search O(n^2) (one cell: every pair a candidate), which is legal but
+  // slow: large sets get the automatic divisions or many.
+  if (n > 6000 && (how == 2 || how == 3 || how == 6)) how = how == 6 ? 5 : 4;
   for (int d = 0; d < dim; ++d) {
     switch (how) {
       case 0:
@@ -148,6 +151,7 @@ struct Outputs {
   std::vector<int> pi, pj, count;
   std::vector<double> w, dwdx;
   int niac = -12345;
+  double seconds = 0.0;  // the time of the last call
   int* pi_ptr;
   int* pj_ptr;
   double* w_ptr;
@@ -181,8 +185,11 @@ struct Outputs {
 
   int call(bgrid_finder* f, int dim_arg, int n_arg, const double* x, int nh, const double* h,
            int skf, int capacity_arg, int* niac_ptr) {
-    return bgrid_find(f, dim_arg, n_arg, x, nh, h, skf, capacity_arg, niac_ptr, pi_ptr, pj_ptr,
-                      w_ptr, dwdx_ptr, count_ptr);
+    const auto start = std::chrono::steady_clock::now();
+    const int s = bgrid_find(f, dim_arg, n_arg, x, nh, h, skf, capacity_arg, niac_ptr, pi_ptr,
+                             pj_ptr, w_ptr, dwdx_ptr, count_ptr);
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return s;
   }
   int call(bgrid_finder* f, const PointCase& c, int skf) {
     return call(f, c.dim, c.n, c.x.data(), c.nh, c.h.data(), skf, capacity, &niac);
@@ -262,6 +269,50 @@ std::string compare(const PairListData& want, const Outputs& got, bool kernel) {
   return "";
 }
 
+/**
+ * The brute force's list for a sorted 1-D set with one h, in O(N + pairs): for x_j >= x_i,
+ * dx = x_i - x_j, dx*dx and its square root are monotone in x_j (every operation is correctly
+ * rounded, hence monotone), and the radius is the same for every pair, so the first rejected j
+ * ends the scan of i. The accepted pairs are computed with the brute force's own operations.
+ */
+PairListData sweep_oracle(const PointCase& c, int skf) {
+  PairListData out;
+  out.countiac.assign(c.n, 0);
+  const int scale_k = skf == 1 ? 2 : 3;
+  const double* x = c.x.data();
+  const double* h = c.h.data();
+  for (int i = 0; i < c.n - 1; ++i) {
+    for (int j = i + 1; j < c.n; ++j) {
+      double dx[3] = {x[i] - x[j], 0.0, 0.0};
+      double r2 = 0.0;
+      r2 = r2 + dx[0] * dx[0];
+      const double hbar = c.nh == 1 ? h[0] : (h[i] + h[j]) / 2;
+      if (!(std::sqrt(r2) < scale_k * hbar)) break;
+      out.pair_i.push_back(i + 1);
+      out.pair_j.push_back(j + 1);
+      ++out.countiac[i];
+      ++out.countiac[j];
+      double w, dwdx[3];
+      bgrid::kernel(1, skf, std::sqrt(r2), dx, hbar, &w, dwdx);
+      out.w.push_back(w);
+      out.dwdx.push_back(dwdx[0]);
+    }
+  }
+  out.niac = static_cast<int>(out.pair_i.size());
+  return out;
+}
+
+/// The first difference between two oracle lists, or "".
+std::string same_lists(const PairListData& a, const PairListData& b) {
+  if (a.niac != b.niac) return format("niac %d and %d", a.niac, b.niac);
+  for (int k = 0; k < a.niac; ++k) {
+    if (a.pair_i[k] != b.pair_i[k] || a.pair_j[k] != b.pair_j[k] ||
+        bits_of(a.w[k]) != bits_of(b.w[k]) || bits_of(a.dwdx[k]) != bits_of(b.dwdx[k]))
+      return format("pair %d", k + 1);
+  }
+  return a.countiac == b.countiac ? "" : "countiac";
+}
+
 std::string status_text(int s, bgrid_finder* f) {
   return format("status %d (%s): \"%s\"", s, bgrid_status_name(s), bgrid_last_error(f));
 }
@@ -274,13 +325,25 @@ bool starts_with(const std::string& s, const std::string& prefix) {
 class CaseRun {
  public:
   CaseRun(const Options& o, std::int64_t index, Stats& stats)
-      : rng_(o.seed, static_cast<std::uint64_t>(index)), stats_(stats) {
+      : rng_(o.seed, static_cast<std::uint64_t>(index)), stats_(stats), verbose_(o.verbose) {
     dim_ = static_cast<int>(rng_.integer(1, 3));
     if (o.dim != 0) dim_ = o.dim;
     skf_ = static_cast<int>(rng_.integer(1, 3));
     const int n = bgrid_fuzz::draw_n(rng_, dim_, o.large);
-    pc_ = bgrid_fuzz::draw_points(rng_, dim_, n, skf_);
-    want_ = bgrid_test::brute_force(dim_, pc_.n, pc_.x.data(), pc_.nh, pc_.h.data(), skf_, true);
+    if (dim_ == 1 && rng_.chance(o.large ? 0.5 : 0.05)) {
+      pc_ = bgrid_fuzz::draw_sorted_line(rng_, o.large, skf_);
+      want_ = sweep_oracle(pc_, skf_);
+      // The sweep against the brute force wherever that is cheap.
+      if (pc_.n <= 3000) {
+        const PairListData brute =
+            bgrid_test::brute_force(1, pc_.n, pc_.x.data(), pc_.nh, pc_.h.data(), skf_, true);
+        if (std::string d = same_lists(brute, want_); !d.empty())
+          fail("the sweep oracle differs from the brute force: " + d);
+      }
+    } else {
+      pc_ = bgrid_fuzz::draw_points(rng_, dim_, n, skf_);
+      want_ = bgrid_test::brute_force(dim_, pc_.n, pc_.x.data(), pc_.nh, pc_.h.data(), skf_, true);
+    }
     if (pc_.n == 0 && rng_.chance(0.5)) {
       // x and h may be NULL when n == 0.
       null_input_ = true;
@@ -301,10 +364,13 @@ class CaseRun {
     if (!failure_.empty()) return;
     stats_.largest_n = std::max<std::int64_t>(stats_.largest_n, pc_.n);
     if (pc_.n >= 20000) ++stats_.large_cases;
+    // One to three good calls, and among them at most one error path and perhaps one call on
+    // another input.
     const int calls = static_cast<int>(rng_.integer(1, 3));
-    // The error path, if any, comes before, between or after the good calls.
     const int mode = static_cast<int>(rng_.integer(0, 9));
     const int error_at = static_cast<int>(rng_.integer(0, calls));
+    const bool other = rng_.chance(0.3);
+    const int other_at = static_cast<int>(rng_.integer(0, calls));
     for (int k = 0; k <= calls && failure_.empty(); ++k) {
       if (k == error_at) {
         if (mode == 0 || mode == 1) nonfinite_coordinates();
@@ -312,6 +378,7 @@ class CaseRun {
         if (mode == 4 || mode == 5) short_capacity();
         if (mode == 6) invalid_argument();
       }
+      if (other && k == other_at && failure_.empty()) other_input();
       if (k < calls && failure_.empty()) good_call(k + 1);
     }
   }
@@ -324,46 +391,53 @@ class CaseRun {
   const double* x() const { return null_input_ ? nullptr : pc_.x.data(); }
   const double* h() const { return null_input_ ? nullptr : pc_.h.data(); }
 
-  void apply(const Config& c) {
+  void apply(const Config& c, int dim) {
     if (bgrid_set_threads(finder_, c.threads) != BGRID_OK) fail("bgrid_set_threads failed");
-    if (bgrid_set_divisions(finder_, dim_, c.divisions) != BGRID_OK)
+    if (bgrid_set_divisions(finder_, dim, c.divisions) != BGRID_OK)
       fail("bgrid_set_divisions failed: " + std::string(bgrid_last_error(finder_)));
+    std::copy(c.divisions, c.divisions + 3, requested_[dim]);
     if (rng_.chance(0.2)) {
       // The setting of another dim must change nothing here.
-      const int other = dim_ % 3 + 1;
+      const int other = dim % 3 + 1;
       const int div[3] = {2, 3, 1};
       if (bgrid_set_divisions(finder_, other, div) != BGRID_OK) fail("bgrid_set_divisions failed");
+      std::copy(div, div + 3, requested_[other]);
     }
     if (bgrid_set_pairs_only(finder_, c.pairs_only ? 1 : 0) != BGRID_OK)
       fail("bgrid_set_pairs_only failed");
   }
+  void apply(const Config& c) { apply(c, dim_); }
 
   // A successful call must give the oracle's list; checked with everything the header says
   // about a success.
-  void check_success(int status, Outputs& out, const Config& c) {
+  void check_success(int status, Outputs& out, const Config& c, const PairListData& want, int dim) {
     ++stats_.calls;
+    if (verbose_) std::printf("  %s: %.4f s\n", step_.c_str(), out.seconds);
     if (status != BGRID_OK) return fail(status_text(status, finder_));
     if (std::strcmp(bgrid_last_error(finder_), "") != 0)
       return fail(format("bgrid_last_error after a success is \"%s\"", bgrid_last_error(finder_)));
-    if (std::string d = compare(want_, out, !c.pairs_only); !d.empty()) return fail(d);
+    if (std::string d = compare(want, out, !c.pairs_only); !d.empty()) return fail(d);
     if (std::string d = out.guards(); !d.empty()) return fail(d);
     if (c.pairs_only && !c.null_kernel) {
       if (std::string d = out.kernel_untouched(); !d.empty()) return fail(d);
     }
-    if (bgrid_required_pairs(finder_) != want_.niac)
+    if (bgrid_required_pairs(finder_) != want.niac)
       return fail(format("bgrid_required_pairs = %.17g, want %d", bgrid_required_pairs(finder_),
-                         want_.niac));
+                         want.niac));
     int used[3] = {-1, -1, -1};
     if (bgrid_divisions_used(finder_, used) != BGRID_OK) return fail("bgrid_divisions_used failed");
+    const int* asked = requested_[dim];
     for (int d = 0; d < 3; ++d) {
-      const bool ok = d >= dim_
-                          ? used[d] == 1
-                          : used[d] >= 1 && (c.divisions[0] == 0 || used[d] <= c.divisions[d]);
+      const bool ok =
+          d >= dim ? used[d] == 1 : used[d] >= 1 && (asked[0] == 0 || used[d] <= asked[d]);
       if (!ok)
-        return fail(format("divisions used %d x %d x %d for %s", used[0], used[1], used[2],
-                           c.describe(dim_).c_str()));
+        return fail(format("divisions used %d x %d x %d, asked for %d x %d x %d", used[0], used[1],
+                           used[2], asked[0], asked[1], asked[2]));
     }
-    stats_.pairs += want_.niac;
+    stats_.pairs += want.niac;
+  }
+  void check_success(int status, Outputs& out, const Config& c) {
+    check_success(status, out, c, want_, dim_);
   }
 
   void good_call(int number) {
@@ -373,6 +447,43 @@ class CaseRun {
     Outputs out(rng_, dim_, pc_.n, want_.niac + c.slack, c.null_kernel);
     const int s = out.call(finder_, dim_, pc_.n, x(), pc_.nh, h(), skf_, out.capacity, &out.niac);
     check_success(s, out, c);
+  }
+
+  // Another input on the same finder, whose buffers have grown or must grow for it: the first
+  // m particles (x(dim, maxn) with m < maxn), or the same coordinates read in another dim, with
+  // another kernel; against an oracle of its own.
+  void other_input() {
+    int dim = dim_, n = pc_.n;
+    if (pc_.n <= 1500 && rng_.chance(0.4)) {
+      dim = dim_ % 3 + static_cast<int>(rng_.integer(0, 1)) + 1;
+      if (dim > 3) dim -= 3;
+      n = pc_.n * dim_ / dim;
+    } else {
+      // (The brute force of a prefix of a large set would cost as much as the set's.)
+      n = static_cast<int>(rng_.integer(0, pc_.sorted_line ? pc_.n : std::min(pc_.n, 6000)));
+    }
+    const int nh = pc_.nh == pc_.n && n <= pc_.n && n > 0 ? n : 1;
+    const int skf = static_cast<int>(rng_.integer(1, 3));
+    const std::vector<double> one_h = {pc_.h.empty() ? 1.0 : pc_.h[0]};
+    const double* h = nh == 1 ? one_h.data() : pc_.h.data();
+    PairListData want;
+    if (pc_.sorted_line && dim == 1) {
+      PointCase prefix = pc_;
+      prefix.n = n;
+      prefix.nh = nh;
+      prefix.h.assign(h, h + nh);
+      want = sweep_oracle(prefix, skf);
+    } else {
+      want = bgrid_test::brute_force(dim, n, pc_.x.data(), nh, h, skf, true);
+    }
+    const Config c = draw_config(rng_, dim, n);
+    step_ = format("another input: dim %d, n %d, nh %d, skf %d, %d pairs; ", dim, n, nh, skf,
+                   want.niac) +
+            c.describe(dim);
+    apply(c, dim);
+    Outputs out(rng_, dim, n, want.niac + c.slack, c.null_kernel);
+    const int s = out.call(finder_, dim, n, pc_.x.data(), nh, h, skf, out.capacity, &out.niac);
+    check_success(s, out, c, want, dim);
   }
 
   // A particle index for a bad value: often the first or the last (the ends of the vector
@@ -573,6 +684,8 @@ class CaseRun {
   PointCase pc_;
   PairListData want_;
   bool null_input_ = false;
+  bool verbose_ = false;
+  int requested_[4][3] = {};  // per dim: the divisions last set (all 0: automatic)
   bgrid_finder* finder_ = nullptr;
   std::string failure_, step_;
 };

@@ -59,6 +59,9 @@ struct PointCase {
   std::vector<double> x;  ///< dim * n values, then dim * pad more
   std::vector<double> h;  ///< nh values, then pad more
   std::string what;       ///< a short description for the failure report
+  /// 1-D, numbered in ascending order, one h (nh = 1, or n equal ones): the sweep oracle
+  /// applies (see sweep_oracle in fuzz_c_api.cpp).
+  bool sorted_line = false;
 };
 
 namespace detail {
@@ -104,6 +107,13 @@ inline void ulp_jitter(Rng& rng, std::vector<double>& x, int ulps) {
 
 }  // namespace detail
 
+inline std::string format_sorted(bool lattice, double h, double offset, int nh) {
+  std::string s = lattice ? "sorted 1-D lattice" : "sorted 1-D uniform";
+  detail::append(s, "h " + detail::fmt(h) + (nh == 1 ? " (one h)" : " (n equal h)"));
+  if (offset != 0.0) detail::append(s, "offset " + detail::fmt(offset));
+  return s;
+}
+
 /// The size classes: most cases are small so that many run per second; a few are large.
 inline int draw_n(Rng& rng, int dim, bool large) {
   double u = rng.uniform();
@@ -116,6 +126,43 @@ inline int draw_n(Rng& rng, int dim, bool large) {
   // of the parallel bounding box and grid (50,000). The brute force takes seconds here.
   const int top = dim == 1 ? 65000 : (dim == 2 ? 40000 : 30000);
   return static_cast<int>(rng.integer(20000, top));
+}
+
+/**
+ * A 1-D set of n particles numbered in ascending order with one h: uniform, or a lattice of
+ * spacing 1 with h on the cutoff, optionally with duplicates. Sized for the streaming stores
+ * (from 2^17 particles) when `huge`, which the O(N^2) brute force cannot reach in seconds.
+ */
+inline PointCase draw_sorted_line(Rng& rng, bool huge, int skf) {
+  PointCase c;
+  c.dim = 1;
+  c.sorted_line = true;
+  c.n = static_cast<int>(huge ? rng.integer(1 << 17, 200000) : rng.integer(0, 3000));
+  const int scale_k = skf == 1 ? 2 : 3;
+  const bool lattice = rng.chance(0.5);
+  c.x.resize(c.n);
+  double h = 0.0;
+  if (lattice) {
+    for (int i = 0; i < c.n; ++i) c.x[i] = i;
+    h = static_cast<double>(rng.integer(1, 12)) / (2.0 * scale_k);
+    h = std::ldexp(std::round(std::ldexp(h, 3)), -3);
+  } else {
+    for (double& v : c.x) v = rng.uniform(0.0, c.n);
+    std::sort(c.x.begin(), c.x.end());
+    h = rng.uniform(0.2, 12.0) / scale_k;
+  }
+  if (rng.chance(0.3) && c.n > 1) {
+    // Runs of equal coordinates, which keep the order.
+    for (int i = 1; i < c.n; ++i)
+      if (rng.chance(0.1)) c.x[i] = c.x[i - 1];
+  }
+  const double offset = rng.pick({0.0, 0.0, 1e8, -1e6});
+  for (double& v : c.x) v += offset;
+  c.nh = rng.chance(0.5) ? 1 : c.n;
+  if (c.n == 0) c.nh = 1;
+  c.h.assign(c.nh, h);
+  c.what = format_sorted(lattice, h, offset, c.nh);
+  return c;
 }
 
 /**
