@@ -7,36 +7,9 @@
 #include <cstdint>
 
 #include "buffer.hpp"
+#include "grid_layout.hpp"
 
 namespace bgrid::detail {
-
-/// Where the inner cells lie: divisions, origin and inverse width per axis, and the reach by
-/// which an inner cell is widened into its outer cell.
-struct GridLayout {
-  std::array<int, 3> n{1, 1, 1};             ///< divisions per axis (>= 1)
-  std::array<double, 3> lo{0.0, 0.0, 0.0};   ///< lower corner of the bounding box
-  std::array<double, 3> inv{0.0, 0.0, 0.0};  ///< n / extent per axis (0 when n == 1)
-  double reach = 0.0;  ///< the conservative support radius R' (see grid_layout.hpp)
-  /// The axes from the fastest-varying cell index to the slowest: cells are numbered along
-  /// the axis that consecutive particles move along, so that their registrations stay local.
-  std::array<int, 3> order{0, 1, 2};
-};
-
-/**
- * The inner cell of coordinate v along one axis: floor((v - lo) * inv), clamped to [0, last]
- * (last = n - 1, as a double).
- *
- * It is monotone (non-decreasing) in v, which is all the correctness argument needs: the cells
- * in which a particle is registered are those from cell_of(x - R') to cell_of(x + R'), so a
- * particle i with x - R' <= x_i <= x + R' always finds it in the outer list of its own cell.
- * NaN (from 0 * Inf when inv overflows) and negative values map to cell 0.
- */
-inline int cell_of(double v, double lo, double inv, double last) {
-  double t = (v - lo) * inv;
-  t = t > 0.0 ? t : 0.0;  // also NaN -> 0
-  t = t < last ? t : last;
-  return static_cast<int>(t);
-}
 
 /// The storage of a bounding grid; it persists in the finder so that calls reuse it.
 struct GridStorage {

@@ -6,9 +6,9 @@
 #include <array>
 #include <cstdint>
 
-#include "bounding_grid.hpp"
-#include "kernel_batch.hpp"
+#include "grid_layout.hpp"
 #include "simd_isa.hpp"
+#include "simd_vectors.hpp"
 
 namespace bgrid::detail {
 
@@ -24,8 +24,6 @@ struct AxisCells {
 template <int Dim>
 inline void add_corners(std::int64_t* diff, std::int64_t base, const std::uint8_t* sp,
                         const std::array<std::int64_t, 3>& stride);
-
-typedef std::int32_t VecI __attribute__((vector_size(kLanes * sizeof(std::int32_t))));
 
 /**
  * Cells of particles [b, e): inner[j] and the corners of its reach box in diff (or, for a

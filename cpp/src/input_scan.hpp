@@ -7,14 +7,14 @@
 #include <cstdint>
 #include <cstring>
 
-#include "kernel_batch.hpp"
 #include "simd_isa.hpp"
+#include "simd_vectors.hpp"
 
 namespace bgrid::detail {
 
 /// The lanes of v that are finite, decided on the bits: arithmetic on +-Inf (Inf - Inf) or a
 /// comparison with NaN would raise "invalid", which traps under -ffpe-trap.
-/// (Out-parameter: vectors are not returned by value, see kernel_batch.hpp.)
+/// (Out-parameter: vectors are not returned by value, see simd_vectors.hpp.)
 inline void finite_lanes(const VecD& v, VecM& finite) {
   VecM bits;
   std::memcpy(&bits, &v, sizeof bits);

@@ -16,23 +16,11 @@
 
 #include "bgrid/kernel.hpp"
 #include "simd_isa.hpp"
+#include "simd_vectors.hpp"
 
 namespace bgrid::detail {
 
-/// Vectors of L doubles, and of L 64-bit masks (all bits set where true).
-template <int L>
-struct Lanes {
-  typedef double D __attribute__((vector_size(L * sizeof(double))));
-  typedef std::int64_t M __attribute__((vector_size(L * sizeof(double))));
-};
-
-// The four-lane vectors of the input scans and the cell assignment.
-constexpr int kLanes = 4;
-typedef Lanes<kLanes>::D VecD;
-typedef Lanes<kLanes>::M VecM;
-
-// Vectors are passed by reference only: by value they would change the ABI between the
-// instruction sets the functions are compiled for (everything here is inlined anyway).
+// Vectors are passed by reference only (see simd_vectors.hpp).
 
 // The kernel templates, for the baseline and AVX2 searches (L = 4).
 #include "kernel_lanes.inc"

@@ -77,7 +77,6 @@
 #include <cstdint>
 #include <memory>
 
-#include "bgrid/kernel.hpp"
 #include "bgrid/status.hpp"
 
 namespace bgrid {
