@@ -34,10 +34,6 @@ class Buffer {
   T* data() { return data_.get(); }
   const T* data() const { return data_.get(); }
   std::size_t bytes() const { return capacity_ * sizeof(T); }
-  void release() {
-    data_.reset();
-    capacity_ = 0;
-  }
 
  private:
   std::unique_ptr<T[]> data_;

@@ -14,15 +14,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // a particle is registered in by (2k + 1)^dim (33, 81, 125), hence memory by O(n).
 constexpr double kMinCellsPerReach[3] = {16.0, 4.0, 2.0};
 
-// The automatic cell width, in units of the support radius, per dimension. A cell of about one
-// support radius balances the registrations per particle ((1 + 2R/c)^dim) against the
-// candidates per particle (the density times (c + 2R)^dim / 2); the values come from the
-// division sweeps of the benchmark.
-constexpr double kAutoCellWidth[3] = {1.0, 1.0, 1.0};
-
-// Below this many particles a single cell (all pairs) is at least as fast as any grid.
-constexpr std::int64_t kAutoSingleCellBelow = 0;
-
 std::int64_t max_axis_cells(std::int64_t n) {
   return 8 * n + 4096;
 }
@@ -72,12 +63,12 @@ GridLayout plan_layout(int dim, std::int64_t n, const Bounds& bounds, double rad
     double want;
     if (requested != nullptr) {
       want = requested[d];
-    } else if (n < kAutoSingleCellBelow) {
-      want = 1.0;
     } else {
-      // extent / width without overflowing (a wide box and a tiny h), capped.
-      const double width = kAutoCellWidth[dim - 1] * radius;
-      want = extent < width * cap || width >= 1.0 ? extent / width : cap;
+      // Automatic: cells one support radius wide, which balances the registrations per
+      // particle ((1 + 2R/c)^dim) against the candidates per particle (the density times
+      // (c + 2R)^dim / 2) in every dimension of the benchmark's division sweeps. extent / R
+      // without overflowing (a wide box and a tiny h), capped.
+      want = extent < radius * cap || radius >= 1.0 ? extent / radius : cap;
     }
     // Cap: cells at least reach/k wide (a NaN or infinite ratio gives one cell).
     const double by_width = std::floor(extent * kMinCellsPerReach[dim - 1] / reach);
@@ -115,19 +106,15 @@ void choose_axis_order(int dim, const double* x, std::int64_t n, GridLayout& lay
 
 void coarsen_layout(int dim, const Bounds& bounds, double cells, std::int64_t max_cells,
                     GridLayout& layout) {
-  // Aim a little below the limit, since dropping empty rows makes the outcome approximate.
+  // Aim a little below the limit, since dropping empty rows makes the outcome approximate. The
+  // factor is at most 0.9, so every axis of more than one division loses at least one, and a
+  // refused layout always has one: a grid of one division per axis has 2^dim cells and reaches
+  // no cell beyond its own. The caller's retry loop therefore ends.
   double factor = 0.5;
   if (cells > 0.0) factor = std::min(0.9, 0.9 * std::pow(max_cells / cells, 1.0 / dim));
-  bool changed = false;
   for (int d = 0; d < dim; ++d) {
     const int before = layout.n[d];
     layout.n[d] = clamp_divisions(std::floor(before * factor), before);
-    changed |= layout.n[d] != before;
-  }
-  if (!changed) {
-    // A factor close to 1 may round to no change: halve the largest axis instead.
-    int* widest = std::max_element(layout.n.begin(), layout.n.begin() + dim);
-    *widest = std::max(1, *widest / 2);
   }
   set_inverse_widths(dim, bounds, layout);
 }
