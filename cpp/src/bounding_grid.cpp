@@ -1,5 +1,8 @@
 // Registration of the particles in the outer cells: the paper's grid, built as a CSR structure
-// with a counting pass, a prefix sum and a filling pass, so that it is deterministic in parallel.
+// in four phases, each parallel over contiguous parts of the particles or cells, so that the
+// result does not depend on the number of parts: assign cells (each particle's inner cell and
+// reach), compress (only when the full grid is too large: drop the rows no particle reaches),
+// cursors (counts per cell and part, and a prefix sum over them) and register (fill the lists).
 //
 // Cells are numbered on a grid with one extra (always empty) layer above each axis. The extra
 // layer lets the registrations be counted with a difference array: a particle adds +-1 at the
@@ -121,62 +124,62 @@ void compress_axes(std::int64_t n, const std::array<int, 3>& n_of, const std::in
   }
 }
 
-}  // namespace
+// The shape of the grid being built. Everything works on axis positions a = 0..Dim-1 (a = 0
+// fastest); axis order[a] of the layout is at position a.
+struct Shape {
+  AxisCells geometry;                // per position: axis, origin, inverse width, last cell, stride
+  std::array<int, 3> n_of{1, 1, 1};  // divisions per position
+  Strides extent{1, 1, 1};           // cells per position, the empty border layer included
+  std::int64_t cells = 0;            // all cells (known after compression for compressed grids)
+};
 
+// Strides from the extents; returns the number of cells.
 template <int Dim>
-bool build_grid(const double* x, std::int64_t n, const GridLayout& layout, std::int64_t max_cells,
-                int parts, GridStorage& g, double& cells_needed) {
-  static_assert(Dim >= 1 && Dim <= 3);
-  const double reach = layout.reach;
+std::int64_t set_strides(const Strides& extent, Strides& stride) {
+  for (int d = 1; d < Dim; ++d) stride[d] = stride[d - 1] * extent[d - 1];
+  std::int64_t cells = 1;
+  for (int d = 0; d < Dim; ++d) cells *= extent[d];
+  return cells;
+}
 
-  // Everything below works on axis positions a = 0..Dim-1 (a = 0 fastest); axis order[a] of the
-  // layout is at position a.
-  std::array<int, 3> n_of{1, 1, 1};
-  std::array<double, 3> lo_of{}, inv_of{};
+// The shape of the full grid of the layout; it is compressed when it has more than max_cells
+// cells, and its cell count and strides are then set by compress().
+template <int Dim>
+Shape shape_of(const GridLayout& layout, std::int64_t max_cells) {
+  Shape s;
+  double full_cells = 1.0;
   for (int a = 0; a < Dim; ++a) {
     const int d = layout.order[a];
-    n_of[a] = layout.n[d];
-    lo_of[a] = layout.lo[d];
-    inv_of[a] = layout.inv[d];
+    s.n_of[a] = layout.n[d];
+    s.geometry.axis[a] = d;
+    s.geometry.lo[a] = layout.lo[d];
+    s.geometry.inv[a] = layout.inv[d];
+    s.geometry.last[a] = layout.n[d] - 1;
+    s.extent[a] = layout.n[d] + 1;
+    full_cells *= layout.n[d] + 1.0;
   }
-  double full_cells = 1.0;
-  for (int a = 0; a < Dim; ++a) full_cells *= n_of[a] + 1.0;
-  const bool compressed = full_cells > static_cast<double>(max_cells);
+  s.geometry.reach = layout.reach;
+  s.geometry.compressed = full_cells > static_cast<double>(max_cells);
+  if (!s.geometry.compressed) s.cells = set_strides<Dim>(s.extent, s.geometry.stride);
+  return s;
+}
 
-  Strides extent{1, 1, 1}, stride{1, 1, 1};
-  auto set_strides = [&]() {
-    for (int d = 1; d < Dim; ++d) stride[d] = stride[d - 1] * extent[d - 1];
-    std::int64_t cells = 1;
-    for (int d = 0; d < Dim; ++d) cells *= extent[d];
-    return cells;
-  };
-  std::array<double, 3> last{};
-  for (int a = 0; a < Dim; ++a) {
-    last[a] = n_of[a] - 1;
-    extent[a] = n_of[a] + 1;
-  }
-  std::int64_t cells = compressed ? 0 : set_strides();
-
+// Phase 1, assign cells: the inner cell of each particle and how many cells it reaches on
+// either side; for an uncompressed grid also the corners of its reach box, in the difference
+// array of its part. Returns the number of registrations, or -1 when a reach does not fit the
+// span's byte.
+template <int Dim>
+std::int64_t assign_phase(const double* x, std::int64_t n, const Shape& s, int parts,
+                          GridStorage& g) {
+  const bool compressed = s.geometry.compressed;
   std::int32_t* inner = g.inner.ensure(n);
   std::uint8_t* span = g.span.ensure(n * 2 * Dim);
   std::int32_t* coord = compressed ? g.coord.ensure(n * Dim) : nullptr;
   std::int64_t* sums = g.part_sums.ensure(2 * parts + 2);
   std::int64_t* regs_of_part = sums;
   std::int64_t* wide_of_part = sums + parts;
-  std::int64_t* counts = compressed ? nullptr : g.counts.ensure(parts * cells);
-
-  // Pass 1: the inner cell of each particle and how many cells it reaches on either side; for an
-  // uncompressed grid also the corners of its reach box.
-  AxisCells geometry;
-  for (int a = 0; a < Dim; ++a) {
-    geometry.axis[a] = layout.order[a];
-    geometry.lo[a] = lo_of[a];
-    geometry.inv[a] = inv_of[a];
-    geometry.last[a] = last[a];
-    geometry.stride[a] = stride[a];
-  }
-  geometry.reach = reach;
-  geometry.compressed = compressed;
+  std::int64_t* counts = compressed ? nullptr : g.counts.ensure(parts * s.cells);
+  const std::int64_t cells = s.cells;
   const Isa isa = active_isa();
 #pragma omp parallel num_threads(parts)
   for (int part = thread_index(); part < parts; part += team_size()) {
@@ -185,103 +188,155 @@ bool build_grid(const double* x, std::int64_t n, const GridLayout& layout, std::
     split_range(n, parts, part, b, e);
     std::int64_t* diff = counts != nullptr ? counts + part * cells : nullptr;
     if (diff != nullptr) std::fill(diff, diff + cells, 0);
-    regs_of_part[part] = assign_cells<Dim>(isa, x, b, e, geometry, inner, span, coord, diff, wide);
-    // The caps on the divisions keep a reach within a few cells; one that does not fit a byte
-    // is reported, so that the caller coarsens.
+    regs_of_part[part] =
+        assign_cells<Dim>(isa, x, b, e, s.geometry, inner, span, coord, diff, wide);
     wide_of_part[part] = wide;
   }
+  // The caps on the divisions keep a reach within a few cells; one that does not fit a byte is
+  // reported, so that the caller coarsens.
   std::int64_t total_regs = 0;
-  cells_needed = 0.0;
   for (int p = 0; p < parts; ++p) {
-    if (wide_of_part[p] > 255) return false;
+    if (wide_of_part[p] > 255) return -1;
     total_regs += regs_of_part[p];
   }
+  return total_regs;
+}
 
-  if (compressed) {
-    std::int64_t map_size = 0;
-    for (int a = 0; a < Dim; ++a) map_size += n_of[a] + 1;
-    std::int32_t* map = g.axis_map.ensure(map_size);
-    Strides m{1, 1, 1};
-    compress_axes<Dim>(n, n_of, coord, span, map, m);
-    double kept = 1.0;
-    for (int d = 0; d < Dim; ++d) kept *= m[d] + 1.0;
-    if (kept > static_cast<double>(max_cells)) {
-      cells_needed = kept;
-      return false;
-    }
-    for (int d = 0; d < Dim; ++d) extent[d] = m[d] + 1;
-    cells = set_strides();
-    counts = g.counts.ensure(parts * cells);
-    std::array<const std::int32_t*, 3> axis{map, map, map};
-    for (int a = 1; a < Dim; ++a) axis[a] = axis[a - 1] + n_of[a - 1] + 1;
+// Phase 2 (compressed grids only), compress: drops the rows no particle reaches, then numbers
+// each particle's inner cell in the rows that are left and adds the corners of its reach box to
+// the difference array of its part. Returns false, with the cell count it would need, when the
+// rows left are still too many cells.
+template <int Dim>
+bool compress_phase(std::int64_t n, std::int64_t max_cells, int parts, Shape& s, GridStorage& g,
+                    double& cells_needed) {
+  std::int64_t map_size = 0;
+  for (int a = 0; a < Dim; ++a) map_size += s.n_of[a] + 1;
+  std::int32_t* map = g.axis_map.ensure(map_size);
+  const std::int32_t* coord = g.coord.data();
+  const std::uint8_t* span = g.span.data();
+  std::int32_t* inner = g.inner.data();
+  Strides m{1, 1, 1};
+  compress_axes<Dim>(n, s.n_of, coord, span, map, m);
+  double kept = 1.0;
+  for (int d = 0; d < Dim; ++d) kept *= m[d] + 1.0;
+  if (kept > static_cast<double>(max_cells)) {
+    cells_needed = kept;
+    return false;
+  }
+  for (int d = 0; d < Dim; ++d) s.extent[d] = m[d] + 1;
+  const std::int64_t cells = s.cells = set_strides<Dim>(s.extent, s.geometry.stride);
+  const Strides stride = s.geometry.stride;
+  std::int64_t* counts = g.counts.ensure(parts * cells);
+  std::array<const std::int32_t*, 3> axis{map, map, map};
+  for (int a = 1; a < Dim; ++a) axis[a] = axis[a - 1] + s.n_of[a - 1] + 1;
 #pragma omp parallel num_threads(parts)
-    for (int part = thread_index(); part < parts; part += team_size()) {
-      std::int64_t b, e;
-      split_range(n, parts, part, b, e);
-      std::int64_t* diff = counts + part * cells;
-      std::fill(diff, diff + cells, 0);
-      for (std::int64_t j = b; j < e; ++j) {
-        std::int64_t lin = 0;
-        for (int d = 0; d < Dim; ++d) lin += axis[d][coord[j * Dim + d]] * stride[d];
-        inner[j] = static_cast<std::int32_t>(lin);
-        add_corners<Dim>(diff, lin, span + j * 2 * Dim, stride);
-      }
+  for (int part = thread_index(); part < parts; part += team_size()) {
+    std::int64_t b, e;
+    split_range(n, parts, part, b, e);
+    std::int64_t* diff = counts + part * cells;
+    std::fill(diff, diff + cells, 0);
+    for (std::int64_t j = b; j < e; ++j) {
+      std::int64_t lin = 0;
+      for (int d = 0; d < Dim; ++d) lin += axis[d][coord[j * Dim + d]] * stride[d];
+      inner[j] = static_cast<std::int32_t>(lin);
+      add_corners<Dim>(diff, lin, span + j * 2 * Dim, stride);
     }
   }
+  return true;
+}
 
-  g.cells = cells;
+// Phase 3, cursors (one part's share; the caller runs the steps in order with a barrier between
+// them). Step 1: the part's difference array becomes its counts per cell.
+template <int Dim>
+void count_cells(int part, const Shape& s, std::int64_t* counts) {
+  integrate<Dim>(counts + part * s.cells, s.extent, s.cells);
+}
+
+// Step 2: the registrations in the part's range of cells, over all parts.
+void sum_cell_range(int part, int parts, std::int64_t cells, const std::int64_t* counts,
+                    std::int64_t* cell_sums) {
+  std::int64_t cb, ce, sum = 0;
+  split_range(cells, parts, part, cb, ce);
+  for (int p = 0; p < parts; ++p) {
+    const std::int64_t* cnt = counts + p * cells;
+    for (std::int64_t c = cb; c < ce; ++c) sum += cnt[c];
+  }
+  cell_sums[part + 1] = sum;
+}
+
+// Step 3: the cursors of the part's range of cells, a prefix sum over (cell, part) that starts
+// after the ranges before it, and the end of each outer list. Part p's cursor in a cell follows
+// those of parts < p, so every outer list is in particle order, whatever the number of threads.
+void set_cursors(int part, int parts, std::int64_t cells, const std::int64_t* cell_sums,
+                 std::int64_t* counts, std::int64_t* end) {
+  std::int64_t base = 0;
+  for (int p = 0; p < part; ++p) base += cell_sums[p + 1];
+  std::int64_t cb, ce;
+  split_range(cells, parts, part, cb, ce);
+  for (std::int64_t c = cb; c < ce; ++c) {
+    for (int p = 0; p < parts; ++p) {
+      std::int64_t& slot = counts[p * cells + c];
+      const std::int64_t v = slot;
+      slot = base;
+      base += v;
+    }
+    end[c] = base;
+  }
+}
+
+// Phase 4, register: appends the part's particles (a contiguous range) to the outer lists of
+// the cells they reach, at the part's cursors; pos[j] is j's place in its own cell's list.
+template <int Dim>
+void register_part(int part, int parts, std::int64_t n, const Shape& s, const GridStorage& g,
+                   std::int64_t* counts, std::int64_t* pos, std::int32_t* outer) {
+  const std::int32_t* inner = g.inner.data();
+  const std::uint8_t* span = g.span.data();
+  std::int64_t* cursor = counts + part * s.cells;
+  std::int64_t b, e;
+  split_range(n, parts, part, b, e);
+  for (std::int64_t j = b; j < e; ++j) {
+    const std::int64_t own = inner[j];
+    // The own cell's cursor is read before the loop: cells before it are other cells.
+    pos[j] = cursor[own];
+    register_particle<Dim>(static_cast<std::int32_t>(j), own, span + j * 2 * Dim, s.geometry.stride,
+                           cursor, outer);
+  }
+}
+
+}  // namespace
+
+template <int Dim>
+bool build_grid(const double* x, std::int64_t n, const GridLayout& layout, std::int64_t max_cells,
+                int parts, GridStorage& g, double& cells_needed) {
+  static_assert(Dim >= 1 && Dim <= 3);
+  Shape s = shape_of<Dim>(layout, max_cells);
+  cells_needed = 0.0;
+  const std::int64_t total_regs = assign_phase<Dim>(x, n, s, parts, g);
+  if (total_regs < 0) return false;
+  if (s.geometry.compressed && !compress_phase<Dim>(n, max_cells, parts, s, g, cells_needed))
+    return false;
+
+  const std::int64_t cells = g.cells = s.cells;
+  std::int64_t* counts = g.counts.data();
   std::int64_t* end = g.end.ensure(cells);
   std::int32_t* outer = g.outer.ensure(total_regs);
   std::int64_t* pos = g.pos.ensure(n);
-  std::int64_t* cell_sums = sums;  // reused: the per-part totals are consumed
-
-  // Pass 2: counts per cell and part from the difference arrays, cursors from a prefix sum over
-  // (cell, part), then the registration itself. Part p holds a contiguous range of particles and
-  // its cursors follow those of parts < p, so every outer list is in particle order, whatever
-  // the number of threads.
+  std::int64_t* cell_sums = g.part_sums.data();  // reused: the per-part totals are consumed
+  // Phases 3 and 4 in one parallel region: each step needs the previous one complete for every
+  // part, hence the barriers.
 #pragma omp parallel num_threads(parts)
   {
     for (int part = thread_index(); part < parts; part += team_size())
-      integrate<Dim>(counts + part * cells, extent, cells);
+      count_cells<Dim>(part, s, counts);
 #pragma omp barrier
-    for (int part = thread_index(); part < parts; part += team_size()) {
-      std::int64_t cb, ce, sum = 0;
-      split_range(cells, parts, part, cb, ce);
-      for (int p = 0; p < parts; ++p) {
-        const std::int64_t* cnt = counts + p * cells;
-        for (std::int64_t c = cb; c < ce; ++c) sum += cnt[c];
-      }
-      cell_sums[part + 1] = sum;
-    }
+    for (int part = thread_index(); part < parts; part += team_size())
+      sum_cell_range(part, parts, cells, counts, cell_sums);
 #pragma omp barrier
-    for (int part = thread_index(); part < parts; part += team_size()) {
-      std::int64_t base = 0;
-      for (int p = 0; p < part; ++p) base += cell_sums[p + 1];
-      std::int64_t cb, ce;
-      split_range(cells, parts, part, cb, ce);
-      for (std::int64_t c = cb; c < ce; ++c) {
-        for (int p = 0; p < parts; ++p) {
-          std::int64_t& slot = counts[p * cells + c];
-          const std::int64_t v = slot;
-          slot = base;
-          base += v;
-        }
-        end[c] = base;
-      }
-    }
+    for (int part = thread_index(); part < parts; part += team_size())
+      set_cursors(part, parts, cells, cell_sums, counts, end);
 #pragma omp barrier
-    for (int part = thread_index(); part < parts; part += team_size()) {
-      std::int64_t* cursor = counts + part * cells;
-      std::int64_t b, e;
-      split_range(n, parts, part, b, e);
-      for (std::int64_t j = b; j < e; ++j) {
-        const std::int64_t own = inner[j];
-        // The own cell's cursor is read before the loop: cells before it are other cells.
-        pos[j] = cursor[own];
-        register_particle<Dim>(static_cast<std::int32_t>(j), own, span + j * 2 * Dim, stride,
-                               cursor, outer);
-      }
-    }
+    for (int part = thread_index(); part < parts; part += team_size())
+      register_part<Dim>(part, parts, n, s, g, counts, pos, outer);
   }
   return true;
 }
