@@ -1,27 +1,24 @@
-// PairFinder: argument and input checks, the grid layout, and the dispatch of the search to its
-// (dimension, kernel, h form, output) instantiation, serial or parallel.
+// PairFinder: argument and input checks, the grid layout, and the dispatch of the search
+// (pipelined_search.hpp).
 #include "bgrid/pair_finder.hpp"
 
 #include <Eigen/Core>
 #include <algorithm>
-#include <atomic>
 #include <climits>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
-#include <limits>
-#include <memory>
 #include <new>
 
+#include "bgrid/kernel.hpp"
 #include "bounding_grid.hpp"
 #include "buffer.hpp"
 #include "exact_radius.hpp"
 #include "grid_layout.hpp"
 #include "input_scan.hpp"
-#include "pair_search.hpp"
 #include "parallel.hpp"
+#include "pipelined_search.hpp"
 #include "simd_isa.hpp"
-#include "work_split.hpp"
 
 namespace bgrid {
 namespace {
@@ -32,25 +29,9 @@ using detail::GridLayout;
 using detail::SearchInput;
 using detail::SearchOutput;
 
-// Below this many particles the search runs on one thread: a parallel region costs more than
-// it saves. The output does not depend on it.
-constexpr std::int64_t kParallelSearchMin = 20000;
+// Below this many particles the input scans and the grid run on one thread: a parallel region
+// costs more than it saves. The output does not depend on it.
 constexpr std::int64_t kParallelGridMin = 50000;
-
-// From this many particles on, the pair list is far larger than the caches and is written with
-// streaming stores (see stream_store.hpp).
-constexpr std::int64_t kStreamingStoresMin = 1 << 17;
-
-// The parallel search splits the particles into blocks, weighs them by their candidates (from
-// every kWeightSample-th particle, plus kParticleWork per particle) and gives each thread a
-// contiguous range of blocks (work_split.hpp). kCountCost[dim-1] is the time of counting a range
-// relative to filling it, measured on lattices (the counting filter stores nothing and evaluates
-// no kernel; the fill's share of kernel work per candidate grows with the dimension).
-constexpr std::int64_t kMinBlock = 1024;
-constexpr int kBlocksPerThread = 64;
-constexpr std::int64_t kWeightSample = 8;
-constexpr std::int64_t kParticleWork = 8;
-constexpr double kCountCost[3] = {0.15, 0.3, 0.4};
 
 // The caller's coordinates x(dim, n), column-major as Fortran stores them: column j is particle
 // j + 1.
@@ -73,12 +54,9 @@ struct PairFinder::Impl {
   std::int64_t required = 0;
 
   detail::GridStorage grid;
-  Buffer<int> private_counts;
-  Buffer<std::int64_t> block_pairs;
+  detail::SearchScratch search_scratch;
   Buffer<double> scan_results;
   Buffer<bool> scan_flags;
-  std::unique_ptr<std::atomic<std::int64_t>[]> published;  // per thread: a count, -1 until known
-  int published_size = 0;
 
   Status fail(Status s, const char* format, ...) {
     va_list args;
@@ -89,8 +67,8 @@ struct PairFinder::Impl {
   }
 
   double bytes() const {
-    return grid.bytes() + static_cast<double>(private_counts.bytes() + block_pairs.bytes() +
-                                              scan_results.bytes() + scan_flags.bytes());
+    return grid.bytes() +
+           static_cast<double>(search_scratch.bytes() + scan_results.bytes() + scan_flags.bytes());
   }
 
   Status check_arguments(const Particles& p, int skf, const PairList& out) {
@@ -195,101 +173,25 @@ struct PairFinder::Impl {
     return Status::kOk;
   }
 
-  template <int Dim, KernelType Kind, bool kUniform, bool kKernel>
-  std::int64_t search(const SearchInput& in, std::int64_t n, const SearchOutput& out, int* countiac,
-                      int threads) {
-    using Writer = detail::WriteSink<Dim, Kind, kUniform, kKernel>;
-    const detail::Isa isa = detail::active_isa();
-    const bool stream = n >= kStreamingStoresMin;
-    if (threads <= 1 || n < kParallelSearchMin) {
-      Writer sink(in, out, countiac, 0, stream);
-      detail::scan_particles<Dim, kUniform>(isa, in, 0, n, sink);
-      sink.finish();
-      return sink.k;
+  // The grid for the particles X with the largest support radius `radius`: the layout planned
+  // for them, coarsened until build_grid accepts it. Records the divisions in `used`.
+  template <int Dim>
+  void build_grid(const CoordinateView<Dim>& X, const Bounds& bounds, double radius, int threads) {
+    const std::int64_t n = X.cols();
+    const int grid_parts = n >= kParallelGridMin ? threads : 1;
+    const std::array<int, 3>& req = requested[Dim - 1];
+    const bool automatic =
+        std::all_of(req.begin(), req.begin() + Dim, [](int v) { return v == 0; });
+    GridLayout layout =
+        detail::plan_layout(Dim, n, bounds, radius, automatic ? nullptr : req.data());
+    const std::int64_t max_cells = detail::max_cells(n);
+    for (;;) {
+      detail::choose_axis_order(Dim, X.data(), n, layout);
+      double needed = 0.0;
+      if (detail::build_grid<Dim>(X.data(), n, layout, max_cells, grid_parts, grid, needed)) break;
+      detail::coarsen_layout(Dim, bounds, needed, max_cells, layout);
     }
-
-    // Pipelined over contiguous ranges of particles (see work_split.hpp): thread 0 fills the
-    // first range right away; thread t counts range t-1, waits for the counts of the ranges
-    // before it, and fills range t at the offset they give. Each thread adds its pairs to its
-    // own part of countiac (thread 0 to countiac itself), summed at the end.
-    const std::int64_t blocks = std::max<std::int64_t>(
-        threads, std::min<std::int64_t>(n / kMinBlock, threads * kBlocksPerThread));
-    std::int64_t* prefix =
-        block_pairs.ensure(static_cast<std::size_t>(blocks) + 1 + 3 * (threads + 1));
-    std::int64_t* bounds = prefix + blocks + 1;   // per thread: first block
-    std::int64_t* begins = bounds + threads + 1;  // per thread: first particle
-    std::int64_t* filled = begins + threads + 1;  // per thread: end of its pairs
-    int* priv = private_counts.ensure(static_cast<std::size_t>(threads - 1) * n);
-    if (published_size < threads) {
-      published.reset(new std::atomic<std::int64_t>[threads]);
-      published_size = threads;
-    }
-    std::atomic<std::int64_t>* counted = published.get();
-    int team_used = 1;
-#pragma omp parallel num_threads(threads)
-    {
-      const int t = detail::thread_index(), team = detail::team_size();
-      // Work per block, from a sample of its particles: candidates plus a per-particle cost.
-#pragma omp for schedule(static)
-      for (std::int64_t b = 0; b < blocks; ++b) {
-        std::int64_t i0, i1, work = 0;
-        detail::split_range(n, static_cast<int>(blocks), static_cast<int>(b), i0, i1);
-        for (std::int64_t i = i0; i < i1; i += kWeightSample)
-          work += in.end[in.inner[i]] - in.pos[i] - 1 + kParticleWork;
-        prefix[b + 1] = work;
-      }
-#pragma omp single
-      {
-        team_used = team;
-        prefix[0] = 0;
-        for (std::int64_t b = 0; b < blocks; ++b) prefix[b + 1] += prefix[b];
-        detail::split_pipelined(prefix, blocks, team, kCountCost[Dim - 1], bounds);
-        for (int u = 0; u <= team; ++u) {
-          std::int64_t i1;
-          detail::split_range(n, static_cast<int>(blocks), static_cast<int>(bounds[u]), begins[u],
-                              i1);
-        }
-        for (int u = 0; u < team; ++u) counted[u].store(-1, std::memory_order_relaxed);
-      }
-      const std::int64_t begin = begins[t], stop = begins[t + 1];
-      std::int64_t offset = 0;
-      if (t > 0) {
-        counted[t - 1].store(detail::count_pairs<Dim, kUniform>(isa, in, begins[t - 1], begin),
-                             std::memory_order_release);
-        for (int u = 0; u < t; ++u) {
-          std::int64_t c;
-          while ((c = counted[u].load(std::memory_order_acquire)) < 0) {
-          }
-          offset += c;
-        }
-      }
-      int* counts = t == 0 ? countiac : priv + static_cast<std::size_t>(t - 1) * n;
-      if (t > 0) std::fill(counts + begin, counts + n, 0);
-      Writer sink(in, out, counts, offset, stream);
-      detail::scan_particles<Dim, kUniform>(isa, in, begin, stop, sink);
-      sink.finish();
-      filled[t] = sink.k;
-#pragma omp barrier
-#pragma omp for schedule(static)
-      for (std::int64_t i = 0; i < n; ++i) {
-        int sum = countiac[i];
-        for (int u = 1; u < team && begins[u] <= i; ++u)
-          sum += priv[static_cast<std::size_t>(u - 1) * n + i];
-        countiac[i] = sum;
-      }
-    }
-    return filled[team_used - 1];
-  }
-
-  template <int Dim, KernelType Kind>
-  std::int64_t search_kind(const SearchInput& in, std::int64_t n, const SearchOutput& out,
-                           int* countiac, int threads, bool uniform) {
-    if (uniform) {
-      return pairs_only ? search<Dim, Kind, true, false>(in, n, out, countiac, threads)
-                        : search<Dim, Kind, true, true>(in, n, out, countiac, threads);
-    }
-    return pairs_only ? search<Dim, Kind, false, false>(in, n, out, countiac, threads)
-                      : search<Dim, Kind, false, true>(in, n, out, countiac, threads);
+    for (int d = 0; d < Dim; ++d) used[d] = layout.n[d];
   }
 
   template <int Dim>
@@ -312,21 +214,7 @@ struct PairFinder::Impl {
 
     const KernelType kind = static_cast<KernelType>(skf);
     const double scale = support_scale(kind);
-    const int grid_parts = n >= kParallelGridMin ? threads : 1;
-
-    const std::array<int, 3>& req = requested[Dim - 1];
-    const bool automatic =
-        std::all_of(req.begin(), req.begin() + Dim, [](int v) { return v == 0; });
-    GridLayout layout = detail::plan_layout(Dim, n, bounds, detail::support_radius(scale, hmax),
-                                            automatic ? nullptr : req.data());
-    const std::int64_t max_cells = detail::max_cells(n);
-    for (;;) {
-      detail::choose_axis_order(Dim, X.data(), n, layout);
-      double needed = 0.0;
-      if (detail::build_grid<Dim>(X.data(), n, layout, max_cells, grid_parts, grid, needed)) break;
-      detail::coarsen_layout(Dim, bounds, needed, max_cells, layout);
-    }
-    for (int d = 0; d < Dim; ++d) used[d] = layout.n[d];
+    build_grid<Dim>(X, bounds, detail::support_radius(scale, hmax), threads);
 
     SearchInput in;
     in.filter.x = X.data();
@@ -345,21 +233,14 @@ struct PairFinder::Impl {
     so.pair_j = out.pair_j;
     so.w = out.w;
     so.dwdx = out.dwdx;
+    detail::SearchOptions options;
+    options.kind = kind;
+    options.uniform = uniform;
+    options.pairs_only = pairs_only;
+    options.threads = threads;
+    const std::int64_t total =
+        detail::search_pairs<Dim>(in, n, so, out.countiac, options, search_scratch);
 
-    std::int64_t total = 0;
-    switch (kind) {
-      case KernelType::kCubicSpline:
-        total =
-            search_kind<Dim, KernelType::kCubicSpline>(in, n, so, out.countiac, threads, uniform);
-        break;
-      case KernelType::kGaussian:
-        total = search_kind<Dim, KernelType::kGaussian>(in, n, so, out.countiac, threads, uniform);
-        break;
-      case KernelType::kQuinticSpline:
-        total =
-            search_kind<Dim, KernelType::kQuinticSpline>(in, n, so, out.countiac, threads, uniform);
-        break;
-    }
     required = total;
     out.niac = static_cast<int>(std::min<std::int64_t>(total, INT_MAX));
     if (total > out.capacity)

@@ -1,0 +1,49 @@
+// The search over all particles: on one thread for small inputs, otherwise pipelined over
+// contiguous ranges of particles, one per thread (the split is in work_split.hpp).
+#ifndef BGRID_SRC_PIPELINED_SEARCH_HPP
+#define BGRID_SRC_PIPELINED_SEARCH_HPP
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+
+#include "bgrid/kernel.hpp"
+#include "buffer.hpp"
+#include "pair_search.hpp"
+
+namespace bgrid::detail {
+
+/// The scratch space of the parallel search; it persists in the finder so that calls reuse it.
+struct SearchScratch {
+  Buffer<int> private_counts;        // per thread after the first: its countiac contributions
+  Buffer<std::int64_t> block_pairs;  // block weights, then the ranges of the threads
+  std::unique_ptr<std::atomic<std::int64_t>[]> published;  // per thread: a count, -1 until known
+  int published_size = 0;
+
+  std::size_t bytes() const { return private_counts.bytes() + block_pairs.bytes(); }
+};
+
+/// What a search computes, besides the pair set: the kernel, the h form and the outputs.
+struct SearchOptions {
+  KernelType kind = KernelType::kCubicSpline;
+  bool uniform = false;     // one h for all pairs (the threshold of in.filter applies)
+  bool pairs_only = false;  // no w and dwdx
+  int threads = 1;          // the most threads to use
+};
+
+/**
+ * Finds the pairs of particles [0, n) on the grid of `in`, in canonical order, and writes them
+ * from the start of `out`, never past its capacity; adds each particle's pairs to countiac (n
+ * entries, zero on entry). The pairs, their order and every written value are the same for
+ * every thread count. Returns the number of pairs, also when it exceeds the capacity.
+ *
+ * May throw std::bad_alloc (the scratch space grows).
+ */
+template <int Dim>
+std::int64_t search_pairs(const SearchInput& in, std::int64_t n, const SearchOutput& out,
+                          int* countiac, const SearchOptions& options, SearchScratch& scratch);
+
+}  // namespace bgrid::detail
+
+#endif  // BGRID_SRC_PIPELINED_SEARCH_HPP
