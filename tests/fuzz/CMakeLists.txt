@@ -9,9 +9,11 @@ target_link_libraries(bgrid_fuzz_c_api PRIVATE
   bgrid GTest::gtest bgrid_warnings bgrid_exact_fp bgrid_native)
 
 # A fixed set of seeds: one test per dimension, one over all three and one of large cases, each
-# about 10-20 s on one core.
+# about 10 s of one core (about a minute in all).
 foreach(dim 1 2 3)
   add_test(NAME fuzz.dim${dim} COMMAND bgrid_fuzz_c_api --seed ${dim} --dim ${dim} --cases 1000)
 endforeach()
 add_test(NAME fuzz.mixed COMMAND bgrid_fuzz_c_api --seed 4 --cases 1000)
 add_test(NAME fuzz.large COMMAND bgrid_fuzz_c_api --seed 5 --large --cases 5)
+# Sorted 1-D sets of 2^17 to 200,000 particles (the streaming stores), against the sweep oracle.
+add_test(NAME fuzz.streaming COMMAND bgrid_fuzz_c_api --seed 6 --dim 1 --large --cases 12)
