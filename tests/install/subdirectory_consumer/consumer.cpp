@@ -54,8 +54,8 @@ int main() {
   }
   for (int k = 0; k < out.niac; ++k) {
     if (pair_i[k] != want_i[k] || pair_j[k] != want_j[k] || !(w[k] > 0.0)) {
-      std::printf("pair %d: (%d, %d) w = %g, brute force (%d, %d)\n", k + 1, pair_i[k],
-                  pair_j[k], w[k], want_i[k], want_j[k]);
+      std::printf("pair %d: (%d, %d) w = %g, brute force (%d, %d)\n", k + 1, pair_i[k], pair_j[k],
+                  w[k], want_i[k], want_j[k]);
       return 1;
     }
   }
