@@ -34,6 +34,14 @@ option(BGRID_ENABLE_OPENMP "Parallelise the pair finder with OpenMP" ON)
 option(BGRID_BUILD_TESTS "Build the test suites and register them with CTest"
        ${PROJECT_IS_TOP_LEVEL})
 option(BGRID_BUILD_BENCHMARKS "Build the benchmark executables" ${PROJECT_IS_TOP_LEVEL})
+# bgrid_mpi, the pair finder over MPI ranks, is a separate library: serial users need no MPI.
+# FindMPI looks for MPI's C interface through the C compiler, so C is enabled when there is one.
+check_language(C)
+if(CMAKE_C_COMPILER)
+  enable_language(C)
+  find_package(MPI COMPONENTS C QUIET)
+endif()
+option(BGRID_ENABLE_MPI "Build bgrid_mpi, the pair finder over MPI ranks" ${MPI_C_FOUND})
 option(BGRID_NATIVE "Compile for the build machine (-march=native); results do not depend on it" OFF)
 set(BGRID_SANITIZE "" CACHE STRING
   "Sanitizers to build with, a list for -fsanitize= (e.g. address,undefined); empty: none")
@@ -54,6 +62,7 @@ include(BgridCompilerOptions)
 include(GNUInstallDirs)
 
 add_subdirectory(cpp)
+add_subdirectory(cpp/mpi)
 add_subdirectory(fortran)
 add_subdirectory(legacy_sph)
 include(BgridInstall)

@@ -25,9 +25,11 @@ jobs=$(nproc 2>/dev/null || echo 2)
 
 # What bgrid needs from Debian: compilers and CMake, Eigen, GoogleTest, nanoflann (the benchmark
 # peer), gnuplot (figures), xmllint (VTK checks), valgrind (leak checks), pkg-config (install test),
-# flang-16 (the second Fortran compiler of the flang tests).
+# flang-16 (the second Fortran compiler of the flang tests), Open MPI (bgrid_mpi and the mpi.
+# tests).
 packages=(cmake make g++ gfortran pkg-config libeigen3-dev googletest libgtest-dev
-  libnanoflann-dev gnuplot-nox libxml2-utils valgrind flang-16)
+  libnanoflann-dev gnuplot-nox libxml2-utils valgrind flang-16
+  libopenmpi-dev openmpi-bin)
 
 missing=()
 for p in "${packages[@]}"; do
