@@ -1,0 +1,27 @@
+# mpi.<mode>.np<P>: bgrid_mpi on P = 1..4 ranks (oversubscribed on small machines), each rank
+# checked against the one-process finder on the whole set.
+if(NOT BGRID_ENABLE_MPI)
+  return()
+endif()
+add_executable(bgrid_mpi_test mpi_test.cpp)
+target_link_libraries(bgrid_mpi_test PRIVATE bgrid_mpi bgrid_warnings bgrid_exact_fp bgrid_native)
+target_compile_definitions(bgrid_mpi_test PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+
+# CI runs as root, which Open MPI refuses unless told otherwise; set for these tests only. Single
+# copy through CMA is off because containers often forbid ptrace between processes.
+set(bgrid_mpi_test_environment
+  OMPI_ALLOW_RUN_AS_ROOT=1
+  OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  OMPI_MCA_rmaps_base_oversubscribe=1
+  OMPI_MCA_btl_vader_single_copy_mechanism=none)
+foreach(mode pairs migrate ghosts gather errors)
+  foreach(np 1 2 3 4)
+    add_test(NAME mpi.${mode}.np${np}
+      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
+              ${MPIEXEC_PREFLAGS} $<TARGET_FILE:bgrid_mpi_test> ${MPIEXEC_POSTFLAGS} ${mode})
+    set_tests_properties(mpi.${mode}.np${np} PROPERTIES
+      TIMEOUT 120
+      PROCESSORS ${np}
+      ENVIRONMENT "${bgrid_mpi_test_environment}")
+  endforeach()
+endforeach()
