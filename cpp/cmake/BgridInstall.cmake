@@ -1,8 +1,9 @@
 # Installs bgrid like a library people trust: static and shared libraries, the C and C++
 # headers, bgrid.mod under a compiler-specific include folder, the compiler-neutral bgrid.fi, the
 # drop-in sources, a CMake package (find_package(bgrid): bgrid::bgrid, bgrid::bgrid_static,
-# bgrid::fortran, bgrid::fortran_static, bgrid::dropin, with a version file) and the pkg-config
-# files bgrid.pc and bgrid-fortran.pc. The package and the .pc files are relocatable: they find
+# bgrid::fortran, bgrid::fortran_static, bgrid::dropin, and with MPI bgrid::mpi, bgrid::mpi_static,
+# with a version file) and the pkg-config files bgrid.pc, bgrid-fortran.pc and (with MPI)
+# bgrid-mpi.pc. The package and the .pc files are relocatable: they find
 # the prefix from their own location, so `cmake --install build --prefix <anywhere>` works.
 include(CMakePackageConfigHelpers)
 
@@ -22,6 +23,15 @@ endif()
 set(bgrid_install_targets bgrid bgrid_shared bgrid_dropin)
 if(BGRID_FORTRAN_MODULE)
   list(APPEND bgrid_install_targets bgrid_fortran bgrid_fortran_shared)
+endif()
+# bgrid_mpi where MPI was found (BGRID_ENABLE_MPI): bgrid::mpi (shared, with $ORIGIN to find
+# libbgrid.so beside it) and bgrid::mpi_static, bgrid_mpi.h beside bgrid.h, and bgrid-mpi.pc.
+if(TARGET bgrid_mpi)
+  set_target_properties(bgrid_mpi PROPERTIES EXPORT_NAME mpi INSTALL_RPATH "$ORIGIN")
+  set_target_properties(bgrid_mpi_static PROPERTIES EXPORT_NAME mpi_static)
+  list(APPEND bgrid_install_targets bgrid_mpi bgrid_mpi_static)
+  install(FILES ${PROJECT_SOURCE_DIR}/cpp/mpi/include/bgrid/bgrid_mpi.h
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bgrid)
 endif()
 install(TARGETS ${bgrid_install_targets}
   EXPORT bgridTargets
@@ -70,3 +80,21 @@ foreach(pc IN LISTS bgrid_pc_files)
   configure_file(${CMAKE_CURRENT_LIST_DIR}/${pc}.pc.in ${PROJECT_BINARY_DIR}/${pc}.pc @ONLY)
   install(FILES ${PROJECT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endforeach()
+if(TARGET bgrid_mpi)
+  # mpi.h comes from the MPI's own .pc file where it has one (Open MPI: ompi-c); otherwise
+  # programs are compiled with the MPI compiler wrapper (mpicc, mpicxx), which knows it.
+  set(BGRID_PC_MPI_REQUIRES "")
+  find_program(BGRID_PKG_CONFIG pkg-config)
+  mark_as_advanced(BGRID_PKG_CONFIG)
+  foreach(mpi_pc ompi-c mpich)
+    if(BGRID_PKG_CONFIG AND NOT BGRID_PC_MPI_REQUIRES)
+      execute_process(COMMAND ${BGRID_PKG_CONFIG} --exists ${mpi_pc} RESULT_VARIABLE mpi_pc_missing)
+      if(NOT mpi_pc_missing)
+        set(BGRID_PC_MPI_REQUIRES " ${mpi_pc}")
+      endif()
+    endif()
+  endforeach()
+  configure_file(${PROJECT_SOURCE_DIR}/cpp/mpi/bgrid-mpi.pc.in ${PROJECT_BINARY_DIR}/bgrid-mpi.pc
+    @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/bgrid-mpi.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()
