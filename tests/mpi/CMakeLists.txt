@@ -25,3 +25,13 @@ foreach(mode pairs migrate ghosts gather errors)
       ENVIRONMENT "${bgrid_mpi_test_environment}")
   endforeach()
 endforeach()
+
+# The install used from outside, in C: CMake's bgrid::mpi and pkg-config's bgrid-mpi.
+add_test(NAME mpi.install_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -DCC=${CMAKE_C_COMPILER}
+          -DMPIEXEC=${MPIEXEC_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
+set_tests_properties(mpi.install_consumer PROPERTIES
+  TIMEOUT 300
+  RESOURCE_LOCK install
+  ENVIRONMENT "${bgrid_mpi_test_environment}")
