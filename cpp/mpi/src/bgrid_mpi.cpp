@@ -219,7 +219,9 @@ Outcome check_ids_in_range(const bgrid_mpi_finder* f, int n, const int* gid, lon
     if (gid[i] < 1 || gid[i] > nglobal) {
       return f->fail(
           BGRID_ERROR_INVALID_ARGUMENT,
-          format("local particle %d: global id %d is out of 1..%lld", i + 1, gid[i], nglobal));
+          format("local particle %d: global id %d is out of 1..%lld (N, the particle count over "
+                 "all ranks: a particle is missing, or its id is wrong)",
+                 i + 1, gid[i], nglobal));
     }
   }
   return {};
@@ -542,6 +544,7 @@ int bgrid_mpi_partition(bgrid_mpi_finder* f, int dim, int n, const double* x, co
                     &all_x[static_cast<std::size_t>(k) * dim], sizeof(double) * dim);
       }
     }
+    // With every id in 1..N and none repeated, none can be missing; kept as a guard.
     for (int g = 0; g < N && !bad; ++g) {
       if (holder[g] < 0) {
         if (f->rank == 0) {

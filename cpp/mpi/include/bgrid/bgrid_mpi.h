@@ -93,8 +93,9 @@ int bgrid_mpi_rank(const bgrid_mpi_finder* finder, int* rank, int* size);
  *
  * The ranks are split in two halves (the lower half gets floor(P/2) ranks), the particles by
  * the axis of largest extent of their bounding box, in proportion to the ranks of each half,
- * and so on down to one rank each: every rank gets floor(N/P) or a few more particles (within
- * 5 % of N/P whenever N/P >= 100). Ties along an axis are broken by global id, so that the
+ * and so on down to one rank each (each split rounds down, by less than one particle): every
+ * rank gets N/P particles to within the number of levels, ceil(log2 P), so within 5 % whenever
+ * N/P >= 20 ceil(log2 P). Ties along an axis are broken by global id, so that the
  * result depends only on the global set of (global id, coordinates), not on how it was spread
  * over the ranks before. After bgrid_mpi_migrate_*, a rank's particles are in increasing
  * global-id order.
