@@ -559,6 +559,17 @@ void test_errors(bgrid_mpi_finder* f) {
     int st = bgrid_mpi_halo(f, 3, l.n, l.cap, l.x.data(), l.gid.data(), nh, l.h.data(), 1, &nghost);
     if (g_size > 1) expect_error(f, "nh differs", st, BGRID_ERROR_INVALID_ARGUMENT, last, "nh = 1");
   }
+  {  // One h for all, but not the same h on every rank.
+    int nghost = -1;
+    double h = g_rank == last && g_size > 1 ? 0.125 : 0.0625;
+    int st = bgrid_mpi_halo(f, 3, l.n, l.cap, l.x.data(), l.gid.data(), 1, &h, 1, &nghost);
+    if (g_size > 1) {
+      expect_error(f, "h differs", st, BGRID_ERROR_INVALID_SMOOTHING_LENGTH, last,
+                   "h = 0.125 differs from rank 0's h = 0.0625");
+    } else {
+      expect(st == BGRID_OK, "halo with one h: %s", bgrid_mpi_last_error(f));
+    }
+  }
   {  // Too small arrays for the ghosts on one rank: every rank fails, nothing is written.
     std::vector<int> gid_before(l.gid);
     int nghost = -1;
