@@ -17,6 +17,33 @@ namespace {
   throw std::runtime_error(s.str());
 }
 
+// One number as Fortran writes it. An E or D edit descriptor without an exponent width drops the
+// letter when the exponent has three digits: 1e-101 under E15.8 is "0.10000000-100" with "0.1" as
+// mantissa; strtod stops at the sign, so such an exponent is read here. D exponents
+// ("0.1D+01") are read alike.
+double fortran_number(const std::string& token, const std::string& file, int line) {
+  std::string text = token;
+  for (char& c : text) {
+    if (c == 'D' || c == 'd') c = 'E';
+  }
+  char* end = nullptr;
+  double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() && (*end == '+' || *end == '-') &&
+      text.find_first_of("eE") == std::string::npos) {
+    char* exp_end = nullptr;
+    const long exponent = std::strtol(end, &exp_end, 10);
+    if (exp_end > end + 1 && *exp_end == '\0') {
+      value = std::strtod((text.substr(0, static_cast<std::size_t>(end - text.c_str())) + "E" +
+                           std::to_string(exponent))
+                              .c_str(),
+                          nullptr);
+      end = exp_end;
+    }
+  }
+  if (end == text.c_str() || *end != '\0') fail(file, line, "not a number: '" + token + "'");
+  return value;
+}
+
 // Splits a record into numbers. The index field can be an overflowed "******" (FORMAT I6 beyond
 // 999,999 particles); it is the first token and is never used, so only its presence counts.
 std::vector<double> numbers(const std::string& text, const std::string& file, int line) {
@@ -30,10 +57,7 @@ std::vector<double> numbers(const std::string& text, const std::string& file, in
       out.push_back(0.0);
       continue;
     }
-    char* end = nullptr;
-    const double value = std::strtod(token.c_str(), &end);
-    if (end == token.c_str() || *end != '\0') fail(file, line, "not a number: '" + token + "'");
-    out.push_back(value);
+    out.push_back(fortran_number(token, file, line));
   }
   return out;
 }

@@ -58,6 +58,22 @@ TEST(ParticleFiles, ReadsInitialFilesWithoutCount) {
   EXPECT_EQ(p.type[0], 1);
 }
 
+// Exponents of three digits, which FORMAT E15.8 writes without the letter E (tiny velocities far
+// from the lid in the cavity), and D exponents; a sign in the mantissa's place stays an error.
+TEST(ParticleFiles, ReadsThreeDigitExponents) {
+  const std::string xv =
+      write("e_f_xv.dat", " 1\n      1  0.36729125-101  -.25000000+120  0.1D+01  0.5d-02\n");
+  const std::string st = write("e_f_state.dat", " 1 0.6E-06 0.1E+04 0.1E+00 0.357E+03\n");
+  const accuracy::Particles p = accuracy::read_particles(xv, st);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_DOUBLE_EQ(p.x[0], 0.36729125e-101);
+  EXPECT_DOUBLE_EQ(p.x[1], -0.25e120);
+  EXPECT_DOUBLE_EQ(p.v[0], 1.0);
+  EXPECT_DOUBLE_EQ(p.v[1], 0.005);
+  const std::string bad = write("g_f_xv.dat", " 1\n      1  0.1E+01-5  0.1+  0.1  0.1\n");
+  EXPECT_THROW(accuracy::read_particles(bad, st), std::runtime_error);
+}
+
 TEST(ParticleFiles, ReadsTwoDimensionsAndOther) {
   const std::string xv = write("b_f_xv.dat", " 1\n ****** 0.1E-03 0.2E-03 0.3E-06 -.4E-06\n");
   const std::string st = write("b_f_state.dat", " 1 0.6E-06 0.1E+04 0.1E+00 0.357E+03\n");
