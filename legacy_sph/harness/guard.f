@@ -27,6 +27,16 @@ c     in 12 steps and by a factor 1e14 in 30, without a single NaN.  A
 c     stable run keeps E within 1e-4 (the shock tube's leap-frog drift)
 c     or gains it slowly from a driving wall (the cavity's lid, about
 c     1e-8 of E per second), so g = 0.01 tells the two apart.
+c
+c     With the namelist's speed_guard = s > 0: no real particle may be
+c     faster than s*V, V the reference speed: the largest speed of a
+c     real particle at the start or of a virtual (wall) particle in any
+c     step so far (the cavity's lid).  A blow-up that starts at a few
+c     particles (a particle pushed through a wall) raises their speed
+c     many steps before the total energy of all particles shows it,
+c     and costs one pass over the velocities.  A run whose reference
+c     speed is 0 (everything at rest, no moving wall) cannot use it
+c     and stops with a message.
 c-----------------------------------------------------------------------
       subroutine guard_start(ntotal, vx, mass, u)
 c-----------------------------------------------------------------------
@@ -34,11 +44,12 @@ c-----------------------------------------------------------------------
       include 'param.inc'
       integer ntotal
       double precision vx(dim,maxn), mass(maxn), u(maxn)
-      double precision e0
-      common /sphgrd/ e0
-      double precision guard_energy
+      double precision e0, vref
+      common /sphgrd/ e0, vref
+      double precision guard_energy, guard_vmax
 
       e0 = guard_energy(ntotal, vx, mass, u)
+      vref = guard_vmax(1, ntotal, vx)
       end
 
 c-----------------------------------------------------------------------
@@ -70,10 +81,10 @@ c-----------------------------------------------------------------------
       integer itimestep, ntotal
       double precision x(dim,maxn), vx(dim,maxn), mass(maxn),
      &     rho(maxn), p(maxn), u(maxn)
-      double precision e0
-      common /sphgrd/ e0
+      double precision e0, vref
+      common /sphgrd/ e0, vref
       integer i, d
-      double precision e, grow, guard_energy
+      double precision e, grow, guard_energy, guard_vmax
       logical bad
       character*300 msg
 
@@ -104,6 +115,81 @@ c-----------------------------------------------------------------------
           call run_fail(msg)
         endif
       endif
+
+      if (run_sguard.gt.0.d0) then
+        vref = max(vref, guard_vmax(ntotal+1, ntotal+run_nvirt, vx))
+        if (.not.(vref.gt.0.d0)) then
+          call run_fail('speed guard: no reference speed (every '//
+     &      'initial and wall speed is 0); run without speed_guard')
+        endif
+        call guard_speed(itimestep, ntotal, x, vx, mass, u,
+     &                   run_sguard*vref, vref)
+      endif
+      end
+
+c-----------------------------------------------------------------------
+      subroutine guard_speed(itimestep, ntotal, x, vx, mass, u, vmax,
+     &           vref)
+c-----------------------------------------------------------------------
+c     Stop the run at the first real particle faster than vmax: its
+c     number, speed, the speed in units of vref, and its position.
+c     The squared speeds are compared, so that no root is taken per
+c     particle.  The message adds the relative growth of the total
+c     energy, (E - E0)/E0, to compare with the energy guard.
+c-----------------------------------------------------------------------
+      implicit none
+      include 'param.inc'
+      include 'run.inc'
+      integer itimestep, ntotal
+      double precision x(dim,maxn), vx(dim,maxn), mass(maxn), u(maxn),
+     &     vmax, vref
+      double precision e0, vref0
+      common /sphgrd/ e0, vref0
+      integer i, d
+      double precision v2, speed, grow, guard_energy
+      character*400 msg
+      character*80 pos
+
+      do i = 1, ntotal
+        v2 = 0.d0
+        do d = 1, dim
+          v2 = v2 + vx(d,i)**2
+        enddo
+        if (v2.gt.vmax**2) then
+          speed = sqrt(v2)
+          grow = (guard_energy(ntotal, vx, mass, u) - e0)/abs(e0)
+          write(pos,'(3(es11.4,:,", "))') (x(d,i), d = 1, dim)
+          write(msg,'(a,i0,a,es9.3,a,i0,a,es10.3,a,f0.1,a,es9.3,
+     &      a,f0.1,a,a,a,es9.2)') 'speed guard: step ', itimestep,
+     &      ' (t = ', run_time, '): particle ', i, ' has the speed ',
+     &      speed, ' = ', speed/vref, ' times the reference speed ',
+     &      vref, ' (speed_guard ', run_sguard, ') at x = (',
+     &      trim(pos), '); total energy growth ', grow
+          call run_fail(msg)
+        endif
+      enddo
+      end
+
+c-----------------------------------------------------------------------
+      double precision function guard_vmax(i1, i2, vx)
+c-----------------------------------------------------------------------
+c     Largest speed |v| of particles i1 to i2 (0 when i2 < i1).
+c-----------------------------------------------------------------------
+      implicit none
+      include 'param.inc'
+      integer i1, i2
+      double precision vx(dim,maxn)
+      integer i, d
+      double precision v2
+
+      guard_vmax = 0.d0
+      do i = i1, i2
+        v2 = 0.d0
+        do d = 1, dim
+          v2 = v2 + vx(d,i)**2
+        enddo
+        guard_vmax = max(guard_vmax, sqrt(v2))
+      enddo
       end
 
 c-----------------------------------------------------------------------

@@ -34,6 +34,14 @@
       common /sphopt/ run_guard, run_sfrom
       common /sphopt/ run_refine, run_vtk, run_series
 !
+! run_sguard   multiple of the reference speed (the largest initial
+!              speed of a real particle or speed of a virtual one) that
+!              no real particle may exceed (0: no speed check)
+! run_cscale   factor on the artificial water's sound speed c = 0.01
+!              (1: the book's)
+      double precision run_sguard, run_cscale
+      common /sphsgd/ run_sguard, run_cscale
+!
 ! The current state of the run, for the writers that need it:
 ! run_time     time at the end of the step last completed
 ! run_istep    number of that step (0 before the first)

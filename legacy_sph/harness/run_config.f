@@ -28,6 +28,11 @@ c       series      .true.: numbered copies of the f_*.dat files
 c       series_from first step whose save makes the numbered copies
 c       guard       relative growth of the total energy that stops the
 c                   run (0, the default: no energy check)
+c       speed_guard multiple of the reference speed (largest initial or
+c                   wall speed) that stops the run when a particle
+c                   exceeds it (0, the default: no speed check)
+c       sound_scale factor on the artificial water's sound speed
+c                   (1, the default: the book's c = 0.01)
 c
 c     Absent keys keep their defaults.  Every problem found here ends
 c     the program with a one-line message and exit status 1.
@@ -38,7 +43,7 @@ c-----------------------------------------------------------------------
       character*256 fname, dir
       character*300 msg
       integer nargs, n, steps, pstep, sstep, nvirt, sfrom
-      double precision dt, total, guard, dtabsent
+      double precision dt, total, guard, dtabsent, sguard, cscale
       logical refine, vtk, series
 
       if (shearcavity .and. .not. shocktube) then
@@ -55,6 +60,8 @@ c-----------------------------------------------------------------------
       run_asksteps = .true.
       run_dir = 'data'
       run_guard = 0.d0
+      run_sguard = 0.d0
+      run_cscale = 1.d0
       run_sfrom = 0
       run_refine = .false.
       run_vtk = .false.
@@ -89,8 +96,11 @@ c     -huge(0) marks "steps absent": the count is then read from stdin.
       series = .false.
       sfrom = 0
       guard = 0.d0
+      sguard = 0.d0
+      cscale = 1.d0
       call read_run_nml(fname, n, dt, steps, pstep, sstep, dir,
-     &                  refine, vtk, series, sfrom, guard)
+     &                  refine, vtk, series, sfrom, guard, sguard,
+     &                  cscale)
 
       if (shocktube) then
         if (n.lt.5 .or. mod(n,5).ne.0) then
@@ -132,6 +142,12 @@ c     cavity (the viscous limit dt < h**2/(8 nu) binds there).
       if (.not.(guard.ge.0.d0)) then
         call run_fail('guard must not be negative')
       endif
+      if (.not.(sguard.ge.0.d0)) then
+        call run_fail('speed_guard must not be negative')
+      endif
+      if (.not.(cscale.gt.0.d0)) then
+        call run_fail('sound_scale must be positive')
+      endif
       if (sfrom.lt.0) call run_fail('series_from must not be '//
      &                              'negative')
       if (steps.ne.-huge(0)) then
@@ -150,6 +166,8 @@ c     cavity (the viscous limit dt < h**2/(8 nu) binds there).
       run_series = series
       run_sfrom = sfrom
       run_guard = guard
+      run_sguard = sguard
+      run_cscale = cscale
       if (dir.eq.' ') then
         call run_dir_make(run_dir)
       else
@@ -210,7 +228,8 @@ c-----------------------------------------------------------------------
 
 c-----------------------------------------------------------------------
       subroutine read_run_nml(fname, n, dt, steps, pstep, sstep, dir,
-     &           refine, vtk, series, series_from, guard)
+     &           refine, vtk, series, series_from, guard, speed_guard,
+     &           sound_scale)
 c-----------------------------------------------------------------------
 c     Read the &run group of file fname.  The variables carry the
 c     defaults in and the values out.  This routine does not include
@@ -220,13 +239,14 @@ c-----------------------------------------------------------------------
       implicit none
       character*(*) fname, dir
       integer n, steps, pstep, sstep, series_from
-      double precision dt, guard
+      double precision dt, guard, speed_guard, sound_scale
       logical refine, vtk, series
       integer print_step, save_step, ios, unit
       character*256 output_dir
       character*200 iom
       namelist /run/ n, dt, steps, print_step, save_step, output_dir,
-     &     refine, vtk, series, series_from, guard
+     &     refine, vtk, series, series_from, guard, speed_guard,
+     &     sound_scale
 
       print_step = pstep
       save_step = sstep
@@ -245,7 +265,8 @@ c-----------------------------------------------------------------------
         call run_fail('namelist file '//trim(fname)//
      &    ': unknown key or bad value: '//trim(iom)//
      &    ' (keys: n, dt, steps, print_step, save_step, output_dir,'//
-     &    ' refine, vtk, series, series_from, guard)')
+     &    ' refine, vtk, series, series_from, guard, speed_guard,'//
+     &    ' sound_scale)')
       endif
       close(unit)
       pstep = print_step

@@ -177,3 +177,21 @@ c-----------------------------------------------------------------------
         geo_max(d) = max(geo_max(d), was_max(d))
       enddo
       end
+
+c-----------------------------------------------------------------------
+      subroutine water_sound(c)
+c-----------------------------------------------------------------------
+c     The artificial water's sound speed (p_art_water's literal
+c     c = 0.01) times the namelist's sound_scale.  At the default 1 it
+c     is left alone, so that the book runs keep every byte; another
+c     factor makes the flow less compressible (the density error goes
+c     as (U/c)**2) at the price of a smaller stable time step.
+c
+c     c  sound velocity                                        [in/out]
+c-----------------------------------------------------------------------
+      implicit none
+      include 'run.inc'
+      double precision c
+
+      if (run_cscale.ne.1.d0) c = c*run_cscale
+      end

@@ -37,5 +37,6 @@ c-----------------------------------------------------------------------
       double precision rho, p, c
 
       c = 0.01
+      call water_sound(c)
       p = c**2 * rho
       end

@@ -32,6 +32,11 @@ legacy_sph_bgrid_program(accuracy_tube_bgrid_heat SCENE shock_tube_fine NNPS 1
 legacy_sph_add_program(accuracy_cavity_direct SCENE shear_cavity NNPS 1)
 legacy_sph_add_program(accuracy_cavity_linklist SCENE shear_cavity NNPS 2)
 legacy_sph_bgrid_program(accuracy_cavity_bgrid SCENE shear_cavity NNPS 1)
+# The cavity's variants of the search for the cause of its missing convergence (study/
+# cavity_causes.sh): one switch changed from the book scene each. The time step and the sound
+# speed are namelist settings (dt, sound_scale) of accuracy_cavity_bgrid.
+legacy_sph_bgrid_program(accuracy_cavity_bgrid_no_xsph SCENE cavity_no_xsph NNPS 1)
+legacy_sph_bgrid_program(accuracy_cavity_bgrid_art_visc SCENE cavity_art_visc NNPS 1)
 add_executable(accuracy_check_run tools/check_run_main.cpp)
 target_link_libraries(accuracy_check_run PRIVATE accuracy_core bgrid_warnings)
 
@@ -175,3 +180,25 @@ accuracy_run(accuracy.vtk shear_cavity_bgrid "steps = 500, save_step = 250, vtk 
 accuracy_check(accuracy.vtk.valid accuracy.vtk
   sh ${CMAKE_CURRENT_SOURCE_DIR}/hard/vtk_check.sh ${hard_work}/accuracy.vtk 1920 2)
 set_tests_properties(accuracy.vtk.valid PROPERTIES SKIP_RETURN_CODE 77)
+
+# The speed guard (speed_guard = 10: no particle faster than 10 times the lid) sees a cavity blow-up
+# coming before the energy guard does. The 80 x 80 cavity to its failure takes over a minute (the
+# figures are in README.md), so CI drives the book cavity (40 x 40) at a time step 3 times the
+# book's, above its stable limit: the speed guard stops it with its message (measured: step 8),
+# at an earlier step than the energy guard stops the same run (step 31), and no file it saved
+# (every step is saved) holds a NaN or an Inf. At the book's dt the speed guard lets the run
+# through and changes no byte.
+set(fast_cavity "dt = 1.5e-4, steps = 200, save_step = 1")
+accuracy_run(hard.cavity_speed_guard shear_cavity_bgrid
+  "${fast_cavity}, guard = 0.01, speed_guard = 10.0"
+  EXPECT "speed guard: step [0-9]+ .*particle [0-9]+ has the speed .* times the reference speed")
+accuracy_run(hard.cavity_energy_guard shear_cavity_bgrid "${fast_cavity}, guard = 0.01"
+  EXPECT "stability guard: step [0-9]+ .*above the stable limit")
+accuracy_check(hard.cavity_speed_guard.earlier "hard.cavity_speed_guard;hard.cavity_energy_guard"
+  sh ${CMAKE_CURRENT_SOURCE_DIR}/hard/earlier.sh ${hard_work}/hard.cavity_speed_guard
+  ${hard_work}/hard.cavity_energy_guard)
+accuracy_check(hard.cavity_speed_guard.no_nan_written hard.cavity_speed_guard
+  ${check} ${hard_work}/hard.cavity_speed_guard)
+accuracy_run(hard.cavity_speed_guarded shear_cavity_bgrid "steps = 200, speed_guard = 10.0")
+accuracy_same_files(hard.cavity_speed_guarded.same_as_book hard.cavity_speed_guarded
+  hard.book_cavity "hard.cavity_speed_guarded;hard.book_cavity")
