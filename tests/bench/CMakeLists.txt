@@ -1,4 +1,4 @@
-# Benchmarks (issue 6): separate executables and scripts that write tables and figures; not part
+# Benchmarks: separate executables and scripts that write tables and figures; not part
 # of the unit-test run. tests/bench/run_all.sh runs them all; the smoke tests (bench.*) run each
 # one on a tiny size.
 

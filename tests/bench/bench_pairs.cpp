@@ -1,4 +1,4 @@
-// The pair-search benchmark (issue 6, item 1): bgrid against the legacy direct_find and
+// The pair-search benchmark: bgrid against the legacy direct_find and
 // link_list of legacy_sph/src and against nanoflann's radius search, on identical point sets,
 // all filling the same Liu pair-list arrays (pair_i, pair_j 1-based, w, dwdx(dim, .),
 // countiac). Every result that is timed is verified against bgrid's: the same pairs in the same

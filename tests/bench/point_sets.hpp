@@ -1,4 +1,4 @@
-// The point sets of the pair-search benchmark (issue 6): lattices in 1, 2 and 3 dimensions,
+// The point sets of the pair-search benchmark: lattices in 1, 2 and 3 dimensions,
 // jittered lattices, a lattice with variable h, and a clustered 2-D set with and without far
 // outliers. Every set is built from its name and a size, deterministically: the random numbers
 // come from std::mt19937_64 (whose sequence the C++ standard fixes) through our own uniform and
@@ -232,7 +232,7 @@ inline PointSet lattice3d(int m) {
 }  // namespace detail
 
 /// Every set of the benchmark, in the order of the tables. Sizes are particle counts (1-D and
-/// clustered sets) or particles per side (lattices). The issue's sets plus lattice2d 100 x 100
+/// clustered sets) or particles per side (lattices). The sets of the performance targets plus lattice2d 100 x 100
 /// and 500 x 500 and lattice3d 40^3, which give the time-against-n figure more points, and the
 /// cluster with 5 pairs per particle in row order and shuffled (the cell-list baseline's sets).
 inline const std::vector<SetSpec>& set_specs() {

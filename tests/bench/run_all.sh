@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the benchmarks of issue 6 and draws their figures: one command for every table and
+# Runs the benchmarks and draws their figures: one command for every table and
 # figure of tests/bench/README.md.
 #
 #   tests/bench/run_all.sh [options] BUILD_DIR [section...]
@@ -8,7 +8,7 @@
 #   pairs1d pairs2d pairs3d   the pair-search benchmark on the 1-, 2- and 3-D sets (pairs: all three)
 #   shock_tube cavity         the paper's parameter studies with the legacy_sph drivers (paper: both)
 #   plots                     the figures, from the tables that exist
-#   profile                   perf profiles of bgrid on the sets of the issue's targets
+#   profile                   perf profiles of bgrid on the sets of the performance targets
 #
 # Options:
 #   --quick          tiny sizes and steps, for the smoke tests (ctest -R bench)
@@ -667,7 +667,7 @@ plots_section() {
 }
 
 # ----------------------------------------------------------------------------------------------
-# Section: profiles of bgrid (perf, cpu-clock sampling) on the sets of the issue's targets, so
+# Section: profiles of bgrid (perf, cpu-clock sampling) on the sets of the performance targets, so
 # that a missed target comes with the profile that shows where the time goes.
 
 if ((quick)); then

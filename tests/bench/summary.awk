@@ -1,4 +1,4 @@
-# results/summary.md from the tables of run_all.sh: the pair-search table, the issue's targets
+# results/summary.md from the tables of run_all.sh: the pair-search table, the performance targets
 # and the paper comparison, in Markdown. Usage:
 #   awk -f summary.awk [pairs.txt] [paper_summary.txt]
 # The machine, commit and notes come from the tables' "# machine:" and "# note:" lines.
@@ -76,7 +76,7 @@ END {
     }
   }
   print ""
-  print "## The issue's targets"
+  print "## The performance targets"
   print ""
   print "| target | measured | |"
   print "|---|---:|---|"
