@@ -180,7 +180,7 @@ void test_pairs(bgrid_mpi_finder* f) {
   };
   const Case cases[] = {{1, 1500, 1, false}, {1, 1500, 2, true},  {2, 2500, 1, true},
                         {2, 2500, 3, false}, {3, 3000, 1, false}, {3, 3000, 3, true},
-                        {3, 40, 2, true},    {2, 3, 1, false}};
+                        {3, 40, 2, true},    {2, 3, 1, false},    {1, 2, 1, true}};
   std::uint64_t seed = 1;
   for (const Case& c : cases) {
     ++seed;
@@ -195,10 +195,17 @@ void test_pairs(bgrid_mpi_finder* f) {
     expect(st == BGRID_OK, "halo: %s", bgrid_mpi_last_error(f));
     if (st != BGRID_OK) return;
     const int m = l.n + nghost;
+    // Every rank with one particle and the same h: one h for all (bgrid_mpi_halo).
+    int one = l.n == 1 ? 1 : 0, all_one = 0;
+    MPI_Allreduce(&one, &all_one, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    double h_min = l.h[0], h_max = l.h[0], lo = 0, hi = 0;
+    MPI_Allreduce(&h_min, &lo, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+    MPI_Allreduce(&h_max, &hi, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    const bool halo_uniform = !s.per_particle || (all_one && lo == hi);
     // First with no room: every rank gets the capacity status and its own count.
     int niac = -1;
     std::vector<int> countiac(m + 1, -5);
-    int nhf = s.per_particle ? m : 1;
+    int nhf = halo_uniform ? 1 : m;
     st = bgrid_mpi_find(f, s.dim, l.n, nghost, l.x.data(), l.gid.data(), nhf, l.h.data(), s.skf, 0,
                         &niac, nullptr, nullptr, nullptr, nullptr, countiac.data());
     std::vector<char> mine(s.n + 1, 0);

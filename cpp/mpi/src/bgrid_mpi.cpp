@@ -659,6 +659,9 @@ int bgrid_mpi_halo(bgrid_mpi_finder* f, int dim, int n, int maxn, double* x, int
         break;
       }
     }
+    // Every rank with one particle and nh = 1: one h for all if the h are equal (the results are
+    // the same either way, since (h + h) / 2 == h), else one per particle.
+    const bool every_rank_either = uniform < 0;
     if (uniform < 0) uniform = 1;
     st = f->agree(o);
     if (st != BGRID_OK) return st;
@@ -668,7 +671,9 @@ int bgrid_mpi_halo(bgrid_mpi_finder* f, int dim, int n, int maxn, double* x, int
       Outcome ho;
       for (int r = 1; r < f->size; ++r) {
         if (std::memcmp(&all[r], &all[0], sizeof(double)) != 0) {
-          if (r == f->rank) {
+          if (every_rank_either) {
+            uniform = 0;
+          } else if (r == f->rank) {
             ho = f->fail(BGRID_ERROR_INVALID_SMOOTHING_LENGTH,
                          format("h = %.17g differs from rank 0's h = %.17g", all[r], all[0]));
           }
@@ -858,7 +863,8 @@ int bgrid_mpi_find(bgrid_mpi_finder* f, int dim, int n, int nghost, const double
         f->dwdx.resize(guess * dim);
       }
       f->dwdx.resize(f->pi.size() * dim);
-      for (;;) {
+      // A rank without particles has no pairs (and may pass nh = 0).
+      for (; m > 0;) {
         int cap = static_cast<int>(std::min<std::size_t>(f->pi.size(), INT_MAX));
         int rc =
             bgrid_find(f->serial, dim, m, f->xp.data(), nh, f->hp.data(), skf, cap, &found,

@@ -146,8 +146,10 @@ int bgrid_mpi_migrate_int(bgrid_mpi_finder* finder, int ncomp, const int* in, in
  * @param x       x(dim, maxn): the n local particles; the ghosts are appended
  * @param gid     gid(maxn): the local global ids; the ghosts' are appended
  * @param nh      1 (one h, the same on every rank) or n (one h per particle; nh == 1 or nh == n
- *                must be the same choice on every rank, and a rank with n == 1 counts as
- *                per-particle when the others are)
+ *                must be the same choice on every rank; a rank with n == 1 follows the
+ *                others; when every rank has n == 1, equal h mean one h for all, so that the
+ *                ghosts' h are not written and bgrid_mpi_find takes nh = 1, and unequal h one
+ *                h per particle)
  * @param h       h(maxn) or h(1); the ghosts' h are appended when nh == n
  * @param nghost  [out] the number of ghosts (on BGRID_ERROR_CAPACITY_EXCEEDED: the required
  *                number; then nothing is written, on any rank)
