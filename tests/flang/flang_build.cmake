@@ -35,7 +35,10 @@ run("configure with the Fortran compiler ${FLANG}" ${CMAKE_COMMAND} -S ${SOURCE_
     -B ${BUILD_DIR} -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release
     -DCMAKE_Fortran_COMPILER=${FLANG} -DCMAKE_CXX_COMPILER=${CXX} ${launcher}
     "-DCMAKE_EXE_LINKER_FLAGS=${link_flags}" "-DCMAKE_SHARED_LINKER_FLAGS=${link_flags}"
-    -DBGRID_BUILD_TESTS=OFF -DBGRID_BUILD_BENCHMARKS=OFF)
+    -DBGRID_BUILD_TESTS=OFF -DBGRID_BUILD_BENCHMARKS=OFF
+    # Without bgrid_mpi, which this tree does not build: its install (flang.install_consumer)
+    # would otherwise miss the library.
+    -DBGRID_ENABLE_MPI=OFF)
 # The tree must really be flang's: CMake's record of the compiler it identified.
 file(GLOB compiler_file ${BUILD_DIR}/CMakeFiles/*/CMakeFortranCompiler.cmake)
 include(${compiler_file})
