@@ -457,7 +457,8 @@ void test_gather(bgrid_mpi_finder* f) {
 void expect_error(bgrid_mpi_finder* f, const char* what, int st, int want, int bad_rank,
                   const char* needle) {
   const char* msg = bgrid_mpi_last_error(f);
-  expect(st == want, "%s: status %d, want %d (%s)", what, st, want, msg);
+  expect(st == want, "%s: status %s, want %s (%s)", what, bgrid_mpi_status_name(st),
+         bgrid_mpi_status_name(want), msg);
   char rank_text[32];
   std::snprintf(rank_text, sizeof rank_text, "rank %d:", bad_rank);
   expect(std::strstr(msg, rank_text) != nullptr, "%s: message '%s' does not name %s", what, msg,
@@ -644,6 +645,10 @@ int main(int argc, char** argv) {
                ? bgrid_mpi_create_f(static_cast<int>(MPI_Comm_c2f(MPI_COMM_WORLD)), &f)
                : bgrid_mpi_create(MPI_COMM_WORLD, &f);
   expect(st == BGRID_OK && f != nullptr, "create: status %d", st);
+  expect(std::strcmp(bgrid_mpi_status_name(BGRID_ERROR_MPI), "MPI error") == 0 &&
+             std::strcmp(bgrid_mpi_status_name(BGRID_ERROR_CAPACITY_EXCEEDED),
+                         bgrid_status_name(BGRID_ERROR_CAPACITY_EXCEEDED)) == 0,
+         "bgrid_mpi_status_name");
   if (f != nullptr) {
     if (mode == "pairs") {
       test_pairs(f);

@@ -423,6 +423,10 @@ int gather(bgrid_mpi_finder* f, int n, const int* gid, int ncomp, const T* field
 
 extern "C" {
 
+const char* bgrid_mpi_status_name(int status) {
+  return status == BGRID_ERROR_MPI ? "MPI error" : bgrid_status_name(status);
+}
+
 int bgrid_mpi_create(MPI_Comm comm, bgrid_mpi_finder** out) {
   if (out == nullptr) return BGRID_ERROR_INVALID_ARGUMENT;
   *out = nullptr;

@@ -24,6 +24,9 @@
  * capacity shortfall (BGRID_ERROR_CAPACITY_EXCEEDED) gives way to any other error. A failed call
  * changes none of the caller's arrays (but the count outputs documented below), and leaves the
  * finder's plans as they were.
+ * Not agreed on: BGRID_ERROR_MPI (a failed MPI call), and running out of memory for the buffers
+ * of an exchange after the checks; the rank that meets one returns it at once, and the others
+ * may then wait in the exchange. Both mean that the run cannot go on.
  *
  * The usual step of a distributed SPH program:
  *   bgrid_mpi_partition(f, dim, n, x, gid, &n_new);       new owners, a migration plan
@@ -58,6 +61,9 @@ extern "C" {
 
 /** An MPI call failed (its error string is in the message). */
 #define BGRID_ERROR_MPI 7
+
+/** bgrid_status_name, and "MPI error" for BGRID_ERROR_MPI. Never NULL; the string is static. */
+const char* bgrid_mpi_status_name(int status);
 
 /** The opaque distributed finder: a duplicate of the communicator, the migration plan of the
  *  last partition, the ghost plan of the last halo, and a serial finder with its buffers. */
