@@ -182,8 +182,14 @@ accuracy_check(accuracy.vtk.valid accuracy.vtk
 set_tests_properties(accuracy.vtk.valid PROPERTIES SKIP_RETURN_CODE 77)
 
 # The speed guard (speed_guard = 10: no particle faster than 10 times the lid) sees a cavity blow-up
-# coming before the energy guard does. The 80 x 80 cavity to its failure takes over a minute (the
-# figures are in README.md), so CI drives the book cavity (40 x 40) at a time step 3 times the
+# coming before the energy guard does. The 80 x 80 cavity of the study (refine, dt = 1.25e-5) with
+# both guards on: the speed guard stops it (measured: step 7,091, t = 0.089 s, about 35 s), so the
+# energy guard, which alone stops it at step 12,275, has not fired by then.
+accuracy_run(hard.cavity_80_speed_guard accuracy_cavity_bgrid
+  "n = 80, refine = .true., steps = 40000, print_step = 1000000, save_step = 1000000, guard = 0.01, speed_guard = 10.0"
+  EXPECT "speed guard: step [0-9]+ .*particle [0-9]+ has the speed .* times the reference speed"
+  TIMEOUT 180)
+# The same on a short case: the book cavity (40 x 40) at a time step 3 times the
 # book's, above its stable limit: the speed guard stops it with its message (measured: step 8),
 # at an earlier step than the energy guard stops the same run (step 31), and no file it saved
 # (every step is saved) holds a NaN or an Inf. At the book's dt the speed guard lets the run
