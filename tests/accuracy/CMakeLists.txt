@@ -208,3 +208,19 @@ accuracy_check(hard.cavity_speed_guard.no_nan_written hard.cavity_speed_guard
 accuracy_run(hard.cavity_speed_guarded shear_cavity_bgrid "steps = 200, speed_guard = 10.0")
 accuracy_same_files(hard.cavity_speed_guarded.same_as_book hard.cavity_speed_guarded
   hard.book_cavity "hard.cavity_speed_guarded;hard.book_cavity")
+# The speed guard needs a reference speed: the book tube starts at rest between fixed ends, so it
+# stops with a message instead of running unguarded; bad values of the new keys are refused.
+accuracy_run(hard.speed_guard_no_reference shock_tube_bgrid "steps = 5, speed_guard = 10.0"
+  EXPECT "speed guard: no reference speed")
+accuracy_run(hard.speed_guard_negative shear_cavity_bgrid "steps = 5, speed_guard = -1.0"
+  EXPECT "speed_guard must not be negative")
+accuracy_run(hard.sound_scale_zero shear_cavity_bgrid "steps = 5, sound_scale = 0.0"
+  EXPECT "sound_scale must be positive")
+# sound_scale = 1 is the book's cavity byte for byte; 2 changes it.
+accuracy_run(hard.sound_scale_one shear_cavity_bgrid "steps = 200, sound_scale = 1.0")
+accuracy_same_files(hard.sound_scale_one.same_as_book hard.sound_scale_one hard.book_cavity
+  "hard.sound_scale_one;hard.book_cavity")
+accuracy_run(hard.sound_scale_two shear_cavity_bgrid "steps = 200, sound_scale = 2.0")
+accuracy_same_files(hard.sound_scale_two.differs hard.sound_scale_two hard.book_cavity
+  "hard.sound_scale_two;hard.book_cavity")
+set_tests_properties(hard.sound_scale_two.differs PROPERTIES WILL_FAIL TRUE)
