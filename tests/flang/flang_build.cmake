@@ -4,13 +4,7 @@
 #         -DTARGETS=a,b -DGENERATOR=... -P flang_build.cmake
 cmake_minimum_required(VERSION 3.25)
 
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${status}):\n${out}")
-  endif()
-  set(output "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/run_command.cmake)
 
 # Debian's flang-new 16 links executables against its runtime (libFortranRuntime.a,
 # libFortranDecimal.a, libFortran_main.a) without telling the linker where that is: the
@@ -31,7 +25,7 @@ endif()
 
 string(REPLACE "," ";" targets "${TARGETS}")
 cmake_host_system_information(RESULT cores QUERY NUMBER_OF_LOGICAL_CORES)
-run("configure with the Fortran compiler ${FLANG}" ${CMAKE_COMMAND} -S ${SOURCE_DIR}
+run("configure with the Fortran compiler ${FLANG}" COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}
     -B ${BUILD_DIR} -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release
     -DCMAKE_Fortran_COMPILER=${FLANG} -DCMAKE_CXX_COMPILER=${CXX} ${launcher}
     "-DCMAKE_EXE_LINKER_FLAGS=${link_flags}" "-DCMAKE_SHARED_LINKER_FLAGS=${link_flags}"
@@ -47,7 +41,7 @@ if(NOT CMAKE_Fortran_COMPILER_ID STREQUAL "LLVMFlang")
 endif()
 message(STATUS "Fortran compiler of the second tree: ${CMAKE_Fortran_COMPILER_ID} "
                "${CMAKE_Fortran_COMPILER_VERSION} (${CMAKE_Fortran_COMPILER})")
-run("build ${TARGETS}" ${CMAKE_COMMAND} --build ${BUILD_DIR} --parallel ${cores}
+run("build ${TARGETS}" COMMAND ${CMAKE_COMMAND} --build ${BUILD_DIR} --parallel ${cores}
     --target ${targets})
 # Warnings are kept clean with the second compiler too (flang-new reports the options it ignores).
 string(REGEX MATCHALL "[^\n]*warning:[^\n]*" warnings "${output}")

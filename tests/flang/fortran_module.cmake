@@ -7,13 +7,7 @@
 #         -DCTEST=... -P fortran_module.cmake
 cmake_minimum_required(VERSION 3.25)
 
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${status}):\n${out}")
-  endif()
-  set(output "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/run_command.cmake)
 
 file(STRINGS ${FLANG_TREE}/CMakeCache.txt module REGEX "^BGRID_FORTRAN_MODULE:")
 file(STRINGS ${FLANG_TREE}/CMakeCache.txt link_flags REGEX "^CMAKE_EXE_LINKER_FLAGS:")
@@ -44,12 +38,12 @@ set(tests test_version test_module_vs_brute_force test_module_errors test_module
     test_module_error_stop)
 string(REPLACE ";" "|" regex "${tests}")
 cmake_host_system_information(RESULT cores QUERY NUMBER_OF_LOGICAL_CORES)
-run("configure the module tree" ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BUILD_DIR} -G ${GENERATOR}
+run("configure the module tree" COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BUILD_DIR} -G ${GENERATOR}
     -DCMAKE_BUILD_TYPE=Release -DCMAKE_Fortran_COMPILER=${FLANG} -DCMAKE_CXX_COMPILER=${CXX}
     "-DCMAKE_EXE_LINKER_FLAGS=${link_flags}" "-DCMAKE_SHARED_LINKER_FLAGS=${link_flags}"
     -DBGRID_BUILD_TESTS=ON -DBGRID_BUILD_BENCHMARKS=OFF)
-run("build ${tests}" ${CMAKE_COMMAND} --build ${BUILD_DIR} --parallel ${cores} --target ${tests})
-run("the module tests" ${CTEST} --test-dir ${BUILD_DIR} --output-on-failure
+run("build ${tests}" COMMAND ${CMAKE_COMMAND} --build ${BUILD_DIR} --parallel ${cores} --target ${tests})
+run("the module tests" COMMAND ${CTEST} --test-dir ${BUILD_DIR} --output-on-failure
     -R "^fortran\\.(${regex})$")
 string(REGEX MATCH "[0-9]+% tests passed[^\n]*" summary "${output}")
 message(STATUS "module bgrid under flang: ${summary}")

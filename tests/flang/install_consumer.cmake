@@ -7,17 +7,11 @@
 #         -DREFERENCE=<data dir> -DFILES=a,b -DRUN_CASE=... -P install_consumer.cmake
 cmake_minimum_required(VERSION 3.25)
 
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${status}):\n${out}")
-  endif()
-  set(output "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/run_command.cmake)
 
 set(prefix ${WORK}/prefix)
 file(REMOVE_RECURSE ${WORK})
-run("install the flang tree" ${CMAKE_COMMAND} --install ${FLANG_TREE} --prefix ${prefix})
+run("install the flang tree" COMMAND ${CMAKE_COMMAND} --install ${FLANG_TREE} --prefix ${prefix})
 
 file(GLOB compiler_file ${FLANG_TREE}/CMakeFiles/*/CMakeFortranCompiler.cmake)
 include(${compiler_file})
@@ -63,7 +57,7 @@ string(REGEX REPLACE "^[^=]*=" "" link_flags "${link_flags}")
 file(STRINGS ${FLANG_TREE}/CMakeCache.txt cxx REGEX "^CMAKE_CXX_COMPILER:")
 string(REGEX REPLACE "^[^=]*=" "" cxx "${cxx}")
 set(consumer ${WORK}/consumer)
-run("configure the flang consumer" ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_LIST_DIR}/consumer
+run("configure the flang consumer" COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_LIST_DIR}/consumer
     -B ${consumer} -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release -DCMAKE_Fortran_COMPILER=${FLANG}
     -DCMAKE_CXX_COMPILER=${cxx} "-DCMAKE_EXE_LINKER_FLAGS=${link_flags}"
     -DCMAKE_PREFIX_PATH=${prefix} -DLEGACY_SPH_DIR=${SOURCE_DIR}/legacy_sph
@@ -78,7 +72,7 @@ if(note)
   message(STATUS "find_package says: ${note}")
 endif()
 cmake_host_system_information(RESULT cores QUERY NUMBER_OF_LOGICAL_CORES)
-run("build the flang consumer" ${CMAKE_COMMAND} --build ${consumer} --parallel ${cores})
+run("build the flang consumer" COMMAND ${CMAKE_COMMAND} --build ${consumer} --parallel ${cores})
 
 # Its book run, through the runner of tests/legacy.
 string(REPLACE "," ";" files "${FILES}")
@@ -86,7 +80,7 @@ set(case ${WORK}/run.cmake)
 file(WRITE ${case} "set(PROGRAM ${consumer}/shock_tube)\nset(WORKDIR ${WORK}/run)\n"
   "set(INPUT 40 0)\nset(EXPECT_REGEX \"search: direct_find\")\nset(FILES ${files})\n"
   "set(SAME_AS ${REFERENCE})\n")
-run("the consumer's book run" ${CMAKE_COMMAND} -DCASE=${case} -P ${RUN_CASE})
+run("the consumer's book run" COMMAND ${CMAKE_COMMAND} -DCASE=${case} -P ${RUN_CASE})
 list(LENGTH files n)
 message(STATUS "installed into ${prefix}; the flang consumer's ${n} files equal the flang "
                "direct_find run's")

@@ -1,21 +1,8 @@
 # What the install tests share (consumer.cmake, real_layout.cmake): running a command, writing a
 # snippet of README.md to a file, installing the build tree, and finding legacy_sph's sources.
 
-# run(<what> DIR <dir> [INPUT <file>] COMMAND <command>...): runs the command in <dir>, stops the
-# script with its output if it fails, and leaves its output in ${output}.
-function(run what)
-  cmake_parse_arguments(PARSE_ARGV 1 a "" "DIR;INPUT" "COMMAND")
-  set(extra "")
-  if(a_INPUT)
-    list(APPEND extra INPUT_FILE ${a_INPUT})
-  endif()
-  execute_process(COMMAND ${a_COMMAND} WORKING_DIRECTORY ${a_DIR} RESULT_VARIABLE status
-                  OUTPUT_VARIABLE out ERROR_VARIABLE out ${extra})
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${status}):\n${a_COMMAND}\n${out}")
-  endif()
-  set(output "${out}" PARENT_SCOPE)
-endfunction()
+# run(<what> [DIR <dir>] [INPUT <file>] COMMAND <command>...)
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/run_command.cmake)
 
 # snippet(<name> <file>): writes the code block that follows "<!-- snippet: name -->" in README.md.
 function(snippet name file)

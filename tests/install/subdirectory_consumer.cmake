@@ -12,12 +12,7 @@ foreach(var SOURCE_DIR WORK CXX Fortran)
   endif()
 endforeach()
 
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${status})")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/run_command.cmake)
 
 file(REMOVE_RECURSE ${WORK} ${WORK}-tests-on)
 set(configure
@@ -39,8 +34,8 @@ if(status EQUAL 0 OR NOT output MATCHES "libgtest-dev")
 endif()
 file(REMOVE_RECURSE ${WORK}-tests-on)
 
-run("configuring the consumer" ${configure} -B ${WORK})
-run("building the consumer" ${CMAKE_COMMAND} --build ${WORK} -j2
+run("configuring the consumer" COMMAND ${configure} -B ${WORK})
+run("building the consumer" COMMAND ${CMAKE_COMMAND} --build ${WORK} -j2
   --target subdirectory_consumer_cxx subdirectory_consumer_fortran)
-run("the C++ consumer" ${WORK}/subdirectory_consumer_cxx)
-run("the Fortran consumer" ${WORK}/subdirectory_consumer_fortran)
+run("the C++ consumer" COMMAND ${WORK}/subdirectory_consumer_cxx)
+run("the Fortran consumer" COMMAND ${WORK}/subdirectory_consumer_fortran)

@@ -8,24 +8,17 @@ foreach(var BUILD_DIR SOURCE_DIR WORK CC MPIEXEC)
   endif()
 endforeach()
 
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  message(STATUS "${out}")
-  if(NOT rc EQUAL 0)
-    string(REPLACE ";" " " command "${ARGN}")
-    message(FATAL_ERROR "failed (${rc}): ${command}\n${out}\n${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/run_command.cmake)
 
 file(REMOVE_RECURSE ${WORK})
 set(prefix ${WORK}/prefix)
-run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+run("install" COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 
 # With CMake.
-run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/mpi/consumer -B ${WORK}/cmake
+run("configure the CMake consumer" COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/mpi/consumer -B ${WORK}/cmake
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_C_COMPILER=${CC})
-run(${CMAKE_COMMAND} --build ${WORK}/cmake)
-run(${MPIEXEC} --oversubscribe -n 2 ${WORK}/cmake/consumer)
+run("build the CMake consumer" COMMAND ${CMAKE_COMMAND} --build ${WORK}/cmake)
+run("the CMake consumer on 2 ranks" COMMAND ${MPIEXEC} --oversubscribe -n 2 ${WORK}/cmake/consumer)
 
 # With pkg-config: the flags of bgrid-mpi (with the MPI's own), an rpath to its libdir.
 set(ENV{PKG_CONFIG_PATH} ${prefix}/lib/pkgconfig)
@@ -37,6 +30,6 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "pkg-config bgrid-mpi failed")
 endif()
 separate_arguments(flags UNIX_COMMAND "${flags}")
-run(${CC} -Wall -Wextra -o ${WORK}/consumer_pc ${SOURCE_DIR}/tests/mpi/consumer/consumer.c
+run("build the pkg-config consumer" COMMAND ${CC} -Wall -Wextra -o ${WORK}/consumer_pc ${SOURCE_DIR}/tests/mpi/consumer/consumer.c
     ${flags} -Wl,-rpath,${libdir})
-run(${MPIEXEC} --oversubscribe -n 2 ${WORK}/consumer_pc)
+run("the pkg-config consumer on 2 ranks" COMMAND ${MPIEXEC} --oversubscribe -n 2 ${WORK}/consumer_pc)

@@ -5,12 +5,7 @@
 #         -DGENERATOR=... -DCXX=... -DFORTRAN=... [-DLAUNCHER=ccache] -P sanitize_build.cmake
 cmake_minimum_required(VERSION 3.25)
 
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE out)
-  if(NOT status EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${status}):\n${out}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/run_command.cmake)
 
 string(REPLACE "," ";" targets "${TARGETS}")
 set(launcher "")
@@ -20,11 +15,11 @@ endif()
 cmake_host_system_information(RESULT cores QUERY NUMBER_OF_LOGICAL_CORES)
 # RelWithDebInfo: optimised as the release build (the legacy code and the Fortran reference
 # kernel need -O1 and up to round as the golden files do), with line numbers in the reports.
-run("configure with BGRID_SANITIZE=${SANITIZE}" ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BUILD_DIR}
+run("configure with BGRID_SANITIZE=${SANITIZE}" COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BUILD_DIR}
     -G ${GENERATOR} -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=${CXX}
     -DCMAKE_Fortran_COMPILER=${FORTRAN} ${launcher} -DBGRID_SANITIZE=${SANITIZE}
     -DBGRID_BUILD_BENCHMARKS=OFF)
-run("build ${TARGETS}" ${CMAKE_COMMAND} --build ${BUILD_DIR} --parallel ${cores} --target ${targets})
+run("build ${TARGETS}" COMMAND ${CMAKE_COMMAND} --build ${BUILD_DIR} --parallel ${cores} --target ${targets})
 
 string(REPLACE "," ";" sanitizers "${SANITIZE}")
 list(GET sanitizers 0 first)
