@@ -1,4 +1,4 @@
-# What accuracy costs in time, and hard cases that stay stable (issue 7): the reference solutions
+# What accuracy costs in time, and hard cases that stay stable: the reference solutions
 # (exact Riemann solver with free ends, steady cavity at Re = 1), the error tools that read the
 # drivers' files, the programs of the accuracy study, and the tests accuracy.* and hard.*.
 # The study itself (study/run_study.sh) runs outside CTest.

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The accuracy-against-time study of issue 7 (outside CTest; about 15 minutes).
+# The accuracy-against-time study (outside CTest; about 15 minutes).
 #
 #   tests/accuracy/study/run_study.sh BUILD [RESULTS]
 #
