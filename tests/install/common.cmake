@@ -4,6 +4,19 @@
 # run(<what> [DIR <dir>] [INPUT <file>] COMMAND <command>...)
 include(${CMAKE_CURRENT_LIST_DIR}/../cmake/run_command.cmake)
 
+# build_without_build_type(<dir> <prefix>): configures the CMake project in <dir> against the
+# install in <prefix> with no CMAKE_BUILD_TYPE, requires that the project chose Release by itself
+# (as the README's snippets do), and builds it in <dir>/build.
+function(build_without_build_type dir prefix)
+  run("configure ${dir}" DIR ${dir} COMMAND ${CMAKE_COMMAND} -S . -B build
+      -DCMAKE_PREFIX_PATH=${prefix})
+  file(STRINGS ${dir}/build/CMakeCache.txt type REGEX "^CMAKE_BUILD_TYPE:")
+  if(NOT type MATCHES "=Release$")
+    message(FATAL_ERROR "configured without a build type, ${dir} has ${type}, not Release")
+  endif()
+  run("build ${dir}" DIR ${dir} COMMAND ${CMAKE_COMMAND} --build build)
+endfunction()
+
 # snippet(<name> <file>): writes the code block that follows "<!-- snippet: name -->" in README.md.
 function(snippet name file)
   file(READ ${SOURCE_DIR}/README.md text)
