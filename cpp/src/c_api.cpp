@@ -74,6 +74,19 @@ int bgrid_set_pairs_only(bgrid_finder* finder, int on) {
   return BGRID_OK;
 }
 
+int bgrid_set_order(bgrid_finder* finder, int order) {
+  if (finder == nullptr) return BGRID_ERROR_INVALID_ARGUMENT;
+  finder->api_error = nullptr;
+  if (order != BGRID_ORDER_CANONICAL && order != BGRID_ORDER_ANY) {
+    finder->api_error = order < 0 ? "order is negative: it must be 0 (canonical) or 1 (any)"
+                                  : "order is neither 0 (canonical) nor 1 (any)";
+    return BGRID_ERROR_INVALID_ARGUMENT;
+  }
+  finder->finder.set_order(order == BGRID_ORDER_ANY ? bgrid::PairFinder::Order::kAny
+                                                    : bgrid::PairFinder::Order::kCanonical);
+  return BGRID_OK;
+}
+
 int bgrid_set_threads(bgrid_finder* finder, int threads) {
   if (finder == nullptr) return BGRID_ERROR_INVALID_ARGUMENT;
   finder->api_error = nullptr;

@@ -48,6 +48,7 @@ const char* describe_nonfinite(double v) {
 struct PairFinder::Impl {
   std::array<std::array<int, 3>, 3> requested{};  // per dim; all 0 = automatic
   bool pairs_only = false;
+  Order order = Order::kCanonical;
   int thread_setting = 0;  // 0 = the OpenMP default
   char error[256] = {0};
   std::array<int, 3> used{0, 0, 0};
@@ -297,6 +298,10 @@ Status PairFinder::set_divisions(int dim, const int* divisions) noexcept {
 
 void PairFinder::set_pairs_only(bool on) noexcept {
   impl_->pairs_only = on;
+}
+
+void PairFinder::set_order(Order order) noexcept {
+  impl_->order = order;
 }
 
 Status PairFinder::set_threads(int threads) noexcept {

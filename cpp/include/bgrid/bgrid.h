@@ -54,6 +54,12 @@ enum {
   BGRID_ERROR_INTERNAL = 6                  /**< an unexpected failure (a bug) */
 };
 
+/** Pair orders (bgrid_set_order). */
+enum {
+  BGRID_ORDER_CANONICAL = 0, /**< by pair_i, then pair_j: the legacy direct_find's order */
+  BGRID_ORDER_ANY = 1        /**< the same pairs in an order of the finder's choosing */
+};
+
 /** The opaque pair finder. It owns work buffers that are reused from call to call. */
 typedef struct bgrid_finder bgrid_finder;
 
@@ -102,6 +108,22 @@ int bgrid_set_divisions(bgrid_finder* finder, int dim, const int* divisions);
 int bgrid_set_pairs_only(bgrid_finder* finder, int on);
 
 /**
+ * The order of the pairs of later finds.
+ *
+ * BGRID_ORDER_CANONICAL (the default) sorts the pairs by pair_i, then pair_j, as the legacy
+ * direct_find does. With BGRID_ORDER_ANY the finder writes them in the order it finds them
+ * fastest: the pair set is the same (each pair once, pair_i < pair_j), each pair keeps the same
+ * bits of w and dwdx, and countiac is the same, but the order may change with the thread count.
+ * A caller's sums over the pairs then run in another order, so its results differ in the last
+ * bits from a canonical run; they are no longer byte-identical to the legacy code's.
+ *
+ * @param order  BGRID_ORDER_CANONICAL (0) or BGRID_ORDER_ANY (1)
+ * @return BGRID_OK or BGRID_ERROR_INVALID_ARGUMENT (finder NULL or another order; the setting
+ *         is then unchanged).
+ */
+int bgrid_set_order(bgrid_finder* finder, int order);
+
+/**
  * The number of OpenMP threads of bgrid_find: 0 (the default) for the OpenMP default, n >= 1
  * for n threads. Without OpenMP the finder always runs on one thread.
  * @return BGRID_OK or BGRID_ERROR_INVALID_ARGUMENT (finder NULL or threads < 0).
@@ -127,7 +149,7 @@ int bgrid_set_threads(bgrid_finder* finder, int threads);
  * @param dwdx             [out] dim * max_interaction doubles (NULL allowed in pairs-only mode)
  * @param countiac         [out] n ints (may be NULL if n == 0)
  * @return
- * - BGRID_OK: *niac pairs written in canonical order.
+ * - BGRID_OK: *niac pairs written in the order of bgrid_set_order (canonical by default).
  * - BGRID_ERROR_INVALID_ARGUMENT: bad dim, n, nh, skf or max_interaction, or a required NULL
  *   pointer; nothing is written.
  * - BGRID_ERROR_NONFINITE_COORDINATE: the message names the first bad particle (1-based) and

@@ -134,6 +134,19 @@ class PairFinder {
   /// untouched (they may be null). Off by default.
   void set_pairs_only(bool on) noexcept;
 
+  /**
+   * @brief The order of the pairs that find() writes.
+   *
+   * kCanonical (the default) is the order of the legacy direct_find: by pair_i, then pair_j.
+   * kAny writes the same pairs (each once, pair_i < pair_j), with the same bits of w and dwdx
+   * and the same countiac, in an order of the finder's choosing that may change with the thread
+   * count: a user's sums over pairs then run in another order and differ in the last bits.
+   */
+  enum class Order { kCanonical = 0, kAny = 1 };
+
+  /// Sets the order of later finds (see Order). Canonical by default.
+  void set_order(Order order) noexcept;
+
   /// The number of OpenMP threads for find(): 0 (the default) uses the OpenMP default
   /// (omp_get_max_threads()), n >= 1 uses n. Returns kInvalidArgument for n < 0.
   Status set_threads(int threads) noexcept;
