@@ -3,6 +3,8 @@
 // exchanges, so that a failure on one rank never leaves another waiting in a collective.
 #include "bgrid/bgrid_mpi.h"
 
+#include "bgrid_mpi_internal.hpp"
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -65,6 +67,85 @@ double scale_of(int skf) {
 }
 
 }  // namespace
+
+// The geometry of partition and halo, kept apart from the communication so that it can be run
+// for many ranks in one process (bgrid_mpi_internal.hpp).
+namespace bgrid_mpi_internal {
+
+void bisect(int dim, const std::vector<double>& x, std::vector<int>& order, int lo, int hi, int r0,
+            int p, std::vector<int>& owner) {
+  if (p == 1 || hi - lo == 0) {
+    for (int k = lo; k < hi; ++k) owner[order[k]] = r0;
+    return;
+  }
+  int axis = 0;
+  double widest = -1;
+  for (int d = 0; d < dim; ++d) {
+    double a = x[static_cast<std::size_t>(order[lo]) * dim + d], b = a;
+    for (int k = lo + 1; k < hi; ++k) {
+      double v = x[static_cast<std::size_t>(order[k]) * dim + d];
+      a = std::min(a, v);
+      b = std::max(b, v);
+    }
+    if (b - a > widest) {
+      widest = b - a;
+      axis = d;
+    }
+  }
+  // Ties along the axis are broken by global id, so the split depends on the set only.
+  std::sort(order.begin() + lo, order.begin() + hi, [&](int u, int v) {
+    double xu = x[static_cast<std::size_t>(u) * dim + axis];
+    double xv = x[static_cast<std::size_t>(v) * dim + axis];
+    return xu < xv || (xu == xv && u < v);
+  });
+  int pl = p / 2;
+  int mid = lo + static_cast<int>(static_cast<long long>(hi - lo) * pl / p);
+  bisect(dim, x, order, lo, mid, r0, pl, owner);
+  bisect(dim, x, order, mid, hi, r0 + pl, p - pl, owner);
+}
+
+void bounding_box(int dim, int n, const double* x, double box[7]) {
+  box[0] = n > 0 ? 1.0 : 0.0;
+  for (int k = 1; k < 7; ++k) box[k] = 0;
+  for (int d = 0; d < dim && n > 0; ++d) {
+    double a = x[d], b = a;
+    for (int i = 1; i < n; ++i) {
+      a = std::min(a, x[static_cast<std::size_t>(i) * dim + d]);
+      b = std::max(b, x[static_cast<std::size_t>(i) * dim + d]);
+    }
+    box[1 + d] = a;
+    box[4 + d] = b;
+  }
+}
+
+// The distance to a box never exceeds (in floating point too: every step is monotone) the
+// distance to any particle in it; the relative margin covers the rounding of the reach.
+void select_ghosts(int dim, int n, const double* x, const double* h, bool uniform_h, double hmax,
+                   int skf, int rank, int size, const double* boxes, std::vector<int>& send_counts,
+                   std::vector<int>& send_index) {
+  const double scale = scale_of(skf);
+  send_counts.assign(size, 0);
+  for (int r = 0; r < size; ++r) {
+    const double* b = &boxes[static_cast<std::size_t>(r) * 7];
+    if (r == rank || b[0] == 0) continue;
+    for (int i = 0; i < n; ++i) {
+      double r2 = 0;
+      for (int d = 0; d < dim; ++d) {
+        double v = x[static_cast<std::size_t>(i) * dim + d];
+        double gap = v < b[1 + d] ? b[1 + d] - v : (v > b[4 + d] ? v - b[4 + d] : 0.0);
+        r2 += gap * gap;
+      }
+      double hj = uniform_h ? h[0] : h[i];
+      double reach = scale * (hj + hmax) / 2 * (1 + 1e-12);
+      if (std::sqrt(r2) < reach) {
+        send_index.push_back(i);
+        ++send_counts[r];
+      }
+    }
+  }
+}
+
+}  // namespace bgrid_mpi_internal
 
 struct bgrid_mpi_finder {
   MPI_Comm comm = MPI_COMM_NULL;
@@ -241,40 +322,6 @@ Outcome check_h(const bgrid_mpi_finder* f, int nh, const double* h, const int* g
     }
   }
   return {};
-}
-
-// The recursive coordinate bisection over all particles (index = global id - 1): ranks
-// [r0, r0 + p) share the particles order[lo, hi).
-void bisect(int dim, const std::vector<double>& x, std::vector<int>& order, int lo, int hi, int r0,
-            int p, std::vector<int>& owner) {
-  if (p == 1 || hi - lo == 0) {
-    for (int k = lo; k < hi; ++k) owner[order[k]] = r0;
-    return;
-  }
-  int axis = 0;
-  double widest = -1;
-  for (int d = 0; d < dim; ++d) {
-    double a = x[static_cast<std::size_t>(order[lo]) * dim + d], b = a;
-    for (int k = lo + 1; k < hi; ++k) {
-      double v = x[static_cast<std::size_t>(order[k]) * dim + d];
-      a = std::min(a, v);
-      b = std::max(b, v);
-    }
-    if (b - a > widest) {
-      widest = b - a;
-      axis = d;
-    }
-  }
-  // Ties along the axis are broken by global id, so the split depends on the set only.
-  std::sort(order.begin() + lo, order.begin() + hi, [&](int u, int v) {
-    double xu = x[static_cast<std::size_t>(u) * dim + axis];
-    double xv = x[static_cast<std::size_t>(v) * dim + axis];
-    return xu < xv || (xu == xv && u < v);
-  });
-  int pl = p / 2;
-  int mid = lo + static_cast<int>(static_cast<long long>(hi - lo) * pl / p);
-  bisect(dim, x, order, lo, mid, r0, pl, owner);
-  bisect(dim, x, order, mid, hi, r0 + pl, p - pl, owner);
 }
 
 template <class T>
@@ -563,7 +610,7 @@ int bgrid_mpi_partition(bgrid_mpi_finder* f, int dim, int n, const double* x, co
 
     std::vector<int> order(N), owner(N);
     std::iota(order.begin(), order.end(), 0);
-    bisect(dim, by_gid, order, 0, N, 0, P, owner);
+    bgrid_mpi_internal::bisect(dim, by_gid, order, 0, N, 0, P, owner);
 
     std::vector<int> send_counts(P, 0), recv_counts(P, 0), send_order;
     send_order.reserve(n);
@@ -706,42 +753,15 @@ int bgrid_mpi_halo(bgrid_mpi_finder* f, int dim, int n, int maxn, double* x, int
     double hmax = 0;
     check(MPI_Allreduce(&hmax_local, &hmax, 1, MPI_DOUBLE, MPI_MAX, f->comm));
     // Bounding boxes: {has particles, lo(3), hi(3)} per rank.
-    double box[7] = {n > 0 ? 1.0 : 0.0, 0, 0, 0, 0, 0, 0};
-    for (int d = 0; d < dim && n > 0; ++d) {
-      double a = x[d], b = a;
-      for (int i = 1; i < n; ++i) {
-        a = std::min(a, x[static_cast<std::size_t>(i) * dim + d]);
-        b = std::max(b, x[static_cast<std::size_t>(i) * dim + d]);
-      }
-      box[1 + d] = a;
-      box[4 + d] = b;
-    }
+    double box[7];
+    bgrid_mpi_internal::bounding_box(dim, n, x, box);
     const int P = f->size;
     std::vector<double> boxes(static_cast<std::size_t>(P) * 7);
     check(MPI_Allgather(box, 7, MPI_DOUBLE, boxes.data(), 7, MPI_DOUBLE, f->comm));
 
-    // The distance to a box never exceeds (in floating point too: every step is monotone) the
-    // distance to any particle in it; the relative margin covers the rounding of the reach.
-    const double scale = scale_of(skf);
-    std::vector<int> send_counts(P, 0), send_index;
-    for (int r = 0; r < P; ++r) {
-      const double* b = &boxes[static_cast<std::size_t>(r) * 7];
-      if (r == f->rank || b[0] == 0) continue;
-      for (int i = 0; i < n; ++i) {
-        double r2 = 0;
-        for (int d = 0; d < dim; ++d) {
-          double v = x[static_cast<std::size_t>(i) * dim + d];
-          double gap = v < b[1 + d] ? b[1 + d] - v : (v > b[4 + d] ? v - b[4 + d] : 0.0);
-          r2 += gap * gap;
-        }
-        double hj = uniform == 1 ? h[0] : h[i];
-        double reach = scale * (hj + hmax) / 2 * (1 + 1e-12);
-        if (std::sqrt(r2) < reach) {
-          send_index.push_back(i);
-          ++send_counts[r];
-        }
-      }
-    }
+    std::vector<int> send_counts, send_index;
+    bgrid_mpi_internal::select_ghosts(dim, n, x, h, uniform == 1, hmax, skf, f->rank, P,
+                                      boxes.data(), send_counts, send_index);
     std::vector<int> recv_counts(P);
     check(MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, f->comm));
     long long required = 0;
