@@ -6,6 +6,11 @@
 !> scale_k = 2 for skf = 1 and 3 for skf = 2, 3, and hbar = (h(i) + h(j))/2, or the one h.
 !> Pair indices are 1-based; dwdx(:,k) is the kernel gradient with respect to particle i.
 !>
+!> The sorted order is the default (order = BGRID_ORDER_CANONICAL). With
+!> order = BGRID_ORDER_ANY a find writes the same pairs, each with the same bits of w and dwdx,
+!> and the same countiac, in an order of the library's choosing that may change with the thread
+!> count; a program's sums over the pairs then round differently in the last bits.
+!>
 !>     use bgrid
 !>     type(bgrid_finder) :: finder
 !>     call finder%find(x, h, 1, niac, pair_i, pair_j, countiac, w=w, dwdx=dwdx, stat=stat)
@@ -32,6 +37,9 @@ module bgrid
   public :: BGRID_OK, BGRID_ERROR_INVALID_ARGUMENT, BGRID_ERROR_NONFINITE_COORDINATE, &
             BGRID_ERROR_INVALID_SMOOTHING_LENGTH, BGRID_ERROR_CAPACITY_EXCEEDED, &
             BGRID_ERROR_OUT_OF_MEMORY, BGRID_ERROR_INTERNAL
+  !> The pair orders of the optional argument order of find and find_legacy: sorted by pair_i,
+  !> then pair_j (the default, direct_find's order), or any order of the library's choosing.
+  public :: BGRID_ORDER_CANONICAL, BGRID_ORDER_ANY
 
   !> A bounding-grid pair finder: a handle to the library's finder (null until created).
   type :: bgrid_finder
@@ -141,8 +149,10 @@ contains
   !> of size(pair_i), size(pair_j) and, when given, size(w) and size(dwdx, 2). Without w and
   !> dwdx only the pairs and counts are written (pairs-only mode).
   !> On BGRID_ERROR_CAPACITY_EXCEEDED, niac is the number of pairs needed; retry with arrays
-  !> that large.
-  subroutine finder_find(this, x, h, skf, niac, pair_i, pair_j, countiac, w, dwdx, stat, errmsg)
+  !> that large. order (pass it by keyword) is BGRID_ORDER_CANONICAL (the default) or
+  !> BGRID_ORDER_ANY; another value is a BGRID_ERROR_INVALID_ARGUMENT.
+  subroutine finder_find(this, x, h, skf, niac, pair_i, pair_j, countiac, w, dwdx, stat, errmsg, &
+                         order)
     class(bgrid_finder), intent(inout) :: this
     real(c_double), intent(in), contiguous :: x(:, :)
     real(c_double), intent(in), contiguous :: h(:)
@@ -154,10 +164,12 @@ contains
     real(c_double), intent(out), contiguous, optional :: dwdx(:, :)
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
+    integer, intent(in), optional :: order
     integer :: ndim, n, nh, capacity
     real(c_double) :: no_w(1), no_dwdx(1)
 
     niac = 0
+    if (.not. valid_order(order, stat, errmsg)) return
     ndim = size(x, 1)
     n = size(x, 2)
     capacity = min(size(pair_i), size(pair_j))
@@ -192,17 +204,18 @@ contains
 
     if (present(w)) then
       call run_find(this, ndim, n, x, nh, h, skf, capacity, niac, pair_i, pair_j, w, dwdx, &
-                    countiac, .false., stat, errmsg)
+                    countiac, .false., order_of(order), stat, errmsg)
     else
       call run_find(this, ndim, n, x, nh, h, skf, capacity, niac, pair_i, pair_j, no_w, &
-                    no_dwdx, countiac, .true., stat, errmsg)
+                    no_dwdx, countiac, .true., order_of(order), stat, errmsg)
     end if
   end subroutine finder_find
 
   !> Finds all pairs with the legacy argument layout: x(dim, *) with ntotal particles, nh = 1
-  !> (hsml(1) for all) or nh = ntotal (one h each), arrays of max_interaction pairs.
+  !> (hsml(1) for all) or nh = ntotal (one h each), arrays of max_interaction pairs. order as
+  !> for find.
   subroutine finder_find_legacy(this, dim, ntotal, x, nh, hsml, skf, max_interaction, niac, &
-                                pair_i, pair_j, w, dwdx, countiac, stat, errmsg)
+                                pair_i, pair_j, w, dwdx, countiac, stat, errmsg, order)
     class(bgrid_finder), intent(inout) :: this
     integer, intent(in) :: dim, ntotal, nh, skf, max_interaction
     real(c_double), intent(in) :: x(dim, *), hsml(*)
@@ -211,11 +224,13 @@ contains
     real(c_double), intent(out) :: w(*), dwdx(dim, *)
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
+    integer, intent(in), optional :: order
 
     niac = 0
+    if (.not. valid_order(order, stat, errmsg)) return
     if (.not. ensure_created(this, stat, errmsg)) return
     call run_find(this, dim, ntotal, x, nh, hsml, skf, max_interaction, niac, pair_i, pair_j, &
-                  w, dwdx, countiac, .false., stat, errmsg)
+                  w, dwdx, countiac, .false., order_of(order), stat, errmsg)
   end subroutine finder_find_legacy
 
   function finder_divisions_used(this) result(divisions)
@@ -269,20 +284,23 @@ contains
     this%handle = c_null_ptr
   end subroutine finder_final
 
-  ! The one call into bgrid_find, shared by both find forms.
+  ! The one call into bgrid_find, shared by both find forms. The mode and the order are set on
+  ! every call, because they are arguments of each find here, not settings of the finder.
   subroutine run_find(this, ndim, n, x, nh, h, skf, capacity, niac, pair_i, pair_j, w, dwdx, &
-                      countiac, pairs_only, stat, errmsg)
+                      countiac, pairs_only, order, stat, errmsg)
     class(bgrid_finder), intent(inout) :: this
     integer, intent(in) :: ndim, n, nh, skf, capacity
     real(c_double), intent(in) :: x(*), h(*)
     integer(c_int), intent(out) :: niac, pair_i(*), pair_j(*), countiac(*)
     real(c_double), intent(out) :: w(*), dwdx(*)
     logical, intent(in) :: pairs_only
+    integer, intent(in) :: order
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
     integer(c_int) :: status
 
     status = bgrid_set_pairs_only(this%handle, merge(1_c_int, 0_c_int, pairs_only))
+    if (status == BGRID_OK) status = bgrid_set_order(this%handle, int(order, c_int))
     if (status == BGRID_OK) then
       status = bgrid_find(this%handle, int(ndim, c_int), int(n, c_int), x, int(nh, c_int), h, &
                           int(skf, c_int), int(capacity, c_int), niac, pair_i, pair_j, w, dwdx, &
@@ -290,6 +308,31 @@ contains
     end if
     call report(status, this%last_error(), stat, errmsg)
   end subroutine run_find
+
+  ! .true. when the optional order is absent or one of the two orders; otherwise the error is
+  ! reported (checked before anything is written, like the other arguments).
+  logical function valid_order(order, stat, errmsg)
+    integer, intent(in), optional :: order
+    integer, intent(out), optional :: stat
+    character(len=*), intent(inout), optional :: errmsg
+    character(len=32) :: value
+
+    valid_order = .true.
+    if (present(stat)) stat = BGRID_OK
+    if (.not. present(order)) return
+    if (order == BGRID_ORDER_CANONICAL .or. order == BGRID_ORDER_ANY) return
+    write (value, '(i0)') order
+    call report(BGRID_ERROR_INVALID_ARGUMENT, 'find: order = '//trim(value)// &
+                ' is neither BGRID_ORDER_CANONICAL (0) nor BGRID_ORDER_ANY (1)', stat, errmsg)
+    valid_order = .false.
+  end function valid_order
+
+  ! The order of a find: the one given, or the canonical order.
+  integer function order_of(order)
+    integer, intent(in), optional :: order
+    order_of = BGRID_ORDER_CANONICAL
+    if (present(order)) order_of = order
+  end function order_of
 
   ! Creates the library finder on first use; .false. (with the error reported) if that fails.
   logical function ensure_created(this, stat, errmsg)
