@@ -26,7 +26,9 @@ c     the legacy routine does.  Other failures (a NaN coordinate, an
 c     h <= 0) print the library's message, which names the particle,
 c     and stop.  The divisions per axis come from the environment
 c     variable BGRID_DIVISIONS when it is set ("32" for every axis, or
-c     "32,16"); otherwise the library chooses them.
+c     "32,16"); otherwise the library chooses them.  The pairs come in
+c     direct_find's order unless the environment variable BGRID_ORDER
+c     is "any" (read once, at the first call; see bgrid_dropin_order).
 c-----------------------------------------------------------------------
       use, intrinsic :: iso_c_binding
       implicit none
@@ -37,8 +39,10 @@ c-----------------------------------------------------------------------
       double precision hsml(*), x(dim, maxn), w(max_interaction),
      &     dwdx(dim, max_interaction)
       type(c_ptr), save :: finder(2) = [c_null_ptr, c_null_ptr]
+      integer(c_int), save :: order = -1
       integer(c_int) status
 
+      if (order .lt. 0) call bgrid_dropin_order(order)
       if (.not. c_associated(finder(slot))) then
         status = bgrid_create(finder(slot))
         if (status .ne. BGRID_OK) then
@@ -46,6 +50,11 @@ c-----------------------------------------------------------------------
           stop
         endif
         call bgrid_dropin_divisions(finder(slot))
+        status = bgrid_set_order(finder(slot), order)
+        if (status .ne. BGRID_OK) then
+          call bgrid_dropin_message(finder(slot))
+          stop
+        endif
       endif
 
       status = bgrid_set_pairs_only(finder(slot), pairs)
@@ -106,6 +115,40 @@ c-----------------------------------------------------------------------
         call bgrid_dropin_message(finder)
         stop
       endif
+      end
+
+c-----------------------------------------------------------------------
+      subroutine bgrid_dropin_order(order)
+c-----------------------------------------------------------------------
+c     The pair order from BGRID_ORDER: unset, empty or "canonical" give
+c     direct_find's order (i, then j ascending), which keeps the files
+c     byte-identical to the legacy code's; "any" lets the library write
+c     the same pairs in the order it finds fastest, so that the sums
+c     over the pairs round differently in the last bits.  Any other
+c     value stops, naming the variable and the values it takes.
+c
+c     order    BGRID_ORDER_CANONICAL or BGRID_ORDER_ANY         [out]
+c-----------------------------------------------------------------------
+      use, intrinsic :: iso_c_binding
+      implicit none
+      include 'bgrid.fi'
+      integer(c_int) order
+      character(len=64) text
+      integer length
+
+      call get_environment_variable('BGRID_ORDER', text, length)
+      order = BGRID_ORDER_CANONICAL
+      text = adjustl(text)
+      if (length .le. len(text)) then
+        if (text .eq. ' ' .or. text .eq. 'canonical') return
+        if (text .eq. 'any') then
+          order = BGRID_ORDER_ANY
+          return
+        endif
+      endif
+      print *,' >>> ERROR <<< : bgrid: BGRID_ORDER = ', trim(text),
+     &     ' is not canonical or any'
+      stop
       end
 
 c-----------------------------------------------------------------------

@@ -9,7 +9,9 @@ c     all pairs.  A pair (i,j), i < j, is accepted when
 c     |x_i - x_j| < scale_k*(hsml(i)+hsml(j))/2, strictly; w and dwdx
 c     come from the library's copy of the legacy kernel (skf of
 c     param.inc).  The statistics and the overflow message and stop
-c     are the legacy ones.
+c     are the legacy ones.  With the environment variable BGRID_ORDER
+c     set to "any", the same pairs (same w, dwdx, countiac) come in the
+c     order the library finds fastest; see bgrid_dropin.f.
 c
 c     itimestep current time step number (statistics only)        [in]
 c     ntotal    number of particles (real and virtual)            [in]

@@ -10,6 +10,7 @@ c     direct_find's order (i, then j ascending), so with a uniform h a
 c     program gets the same answers from either routine.  w and dwdx
 c     come from the library's copy of the legacy kernel.  The
 c     statistics and the overflow message and stop are the legacy ones.
+c     BGRID_ORDER=any changes the order as for direct_find.
 c
 c     itimestep current time step number (statistics only)        [in]
 c     ntotal    number of particles (real and virtual)            [in]

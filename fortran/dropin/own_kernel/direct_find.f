@@ -6,7 +6,8 @@ c     bgrid drop-in for the legacy direct_find that keeps the program's
 c     own kernel: the library finds the pairs (the same pairs, in the
 c     same order, as the legacy direct_find), then the program's kernel
 c     routine gives w and dwdx of each pair.  Arguments, statistics,
-c     messages and stop as the legacy direct_find; see ../direct_find.f.
+c     messages and stop as the legacy direct_find; see ../direct_find.f
+c     (also for BGRID_ORDER=any, which changes the order of the pairs).
 c-----------------------------------------------------------------------
       implicit none
       include 'param.inc'
