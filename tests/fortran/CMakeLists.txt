@@ -23,6 +23,7 @@ bgrid_fortran_test(test_version)
 bgrid_fortran_test(test_module_vs_brute_force bgrid_fortran_test_kernel)
 bgrid_fortran_test(test_module_errors)
 bgrid_fortran_test(test_module_lifecycle)
+bgrid_fortran_test(test_module_order)
 
 # Without stat, a failure stops the program with the library's message.
 add_executable(test_module_error_stop test_module_error_stop.f90)
