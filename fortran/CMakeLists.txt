@@ -89,3 +89,6 @@ target_include_directories(bgrid_dropin INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bgrid>)
 target_link_libraries(bgrid_dropin INTERFACE bgrid stdc++)
+
+# Module bgrid_mpi, the distributed finder for Fortran (with BGRID_ENABLE_MPI).
+add_subdirectory(mpi)

@@ -33,6 +33,14 @@ if(TARGET bgrid_mpi)
   install(FILES ${PROJECT_SOURCE_DIR}/cpp/mpi/include/bgrid/bgrid_mpi.h
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bgrid)
 endif()
+# Module bgrid_mpi (fortran/mpi/) where it was built: bgrid::fortran_mpi (shared, $ORIGIN) and
+# bgrid::fortran_mpi_static, bgrid_mpi.mod beside bgrid.mod.
+if(TARGET bgrid_fortran_mpi)
+  set_target_properties(bgrid_fortran_mpi_shared PROPERTIES INSTALL_RPATH "$ORIGIN")
+  list(APPEND bgrid_install_targets bgrid_fortran_mpi bgrid_fortran_mpi_shared)
+  install(FILES ${BGRID_FORTRAN_MODULE_DIR}/bgrid_mpi.mod
+    DESTINATION ${BGRID_FORTRAN_MODULE_INSTALL_DIR})
+endif()
 install(TARGETS ${bgrid_install_targets}
   EXPORT bgridTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

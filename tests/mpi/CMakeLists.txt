@@ -35,3 +35,25 @@ set_tests_properties(mpi.install_consumer PROPERTIES
   TIMEOUT 300
   RESOURCE_LOCK install
   ENVIRONMENT "${bgrid_mpi_test_environment}")
+
+# Module bgrid_mpi (fortran/mpi/) on P = 1..4 ranks against the serial module bgrid on the whole
+# set (mpi.fortran_pairs), and its errors, agreed on every rank (mpi.fortran_errors).
+if(TARGET bgrid_fortran_mpi)
+  add_executable(bgrid_mpi_fortran_test fortran_test.f90)
+  target_link_libraries(bgrid_mpi_fortran_test PRIVATE bgrid_fortran_mpi MPI::MPI_Fortran
+    bgrid_warnings)
+  set_target_properties(bgrid_mpi_fortran_test PROPERTIES
+    Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fortran_test_modules)
+  foreach(mode pairs errors)
+    foreach(np 1 2 3 4)
+      add_test(NAME mpi.fortran_${mode}.np${np}
+        COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
+                ${MPIEXEC_PREFLAGS} $<TARGET_FILE:bgrid_mpi_fortran_test> ${MPIEXEC_POSTFLAGS}
+                ${mode})
+      set_tests_properties(mpi.fortran_${mode}.np${np} PROPERTIES
+        TIMEOUT 120
+        PROCESSORS ${np}
+        ENVIRONMENT "${bgrid_mpi_test_environment}")
+    endforeach()
+  endforeach()
+endif()
