@@ -42,6 +42,12 @@
       double precision run_sguard, run_cscale
       common /sphsgd/ run_sguard, run_cscale
 !
+! run_hfac     the shock tube's h in units of its left (dense) spacing,
+!              the same for every particle; -huge(1.d0) when the key
+!              h_factor is absent: the book's h = 0.015 (8 spacings)
+      double precision run_hfac
+      common /sphhdx/ run_hfac
+!
 ! The current state of the run, for the writers that need it:
 ! run_time     time at the end of the step last completed
 ! run_istep    number of that step (0 before the first)

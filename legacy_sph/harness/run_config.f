@@ -33,6 +33,8 @@ c                   wall speed) that stops the run when a particle
 c                   exceeds it (0, the default: no speed check)
 c       sound_scale factor on the artificial water's sound speed
 c                   (1, the default: the book's c = 0.01)
+c       h_factor    shock tube: h of every particle in units of the
+c                   left (dense) spacing (absent: the book's h, 8)
 c
 c     Absent keys keep their defaults.  Every problem found here ends
 c     the program with a one-line message and exit status 1.
@@ -62,6 +64,7 @@ c-----------------------------------------------------------------------
       run_guard = 0.d0
       run_sguard = 0.d0
       run_cscale = 1.d0
+      run_hfac = -huge(1.d0)
       run_sfrom = 0
       run_refine = .false.
       run_vtk = .false.
@@ -148,6 +151,23 @@ c     cavity (the viscous limit dt < h**2/(8 nu) binds there).
       if (.not.(cscale.gt.0.d0)) then
         call run_fail('sound_scale must be positive')
       endif
+c     h_factor sets the one h of the book tube; 2h, the cubic spline's
+c     reach, must stay within the tube's 1.6 n left spacings.
+      if (run_hfac.ne.-huge(1.d0)) then
+        if (.not.shocktube) call run_fail('h_factor is a key of the '//
+     &    'shock tube, not of this scene')
+        if (scene_case.ne.0) call run_fail('h_factor applies to the '//
+     &    'book tube (scene_case = 0), not to a hard case')
+        if (.not.(run_hfac.gt.0.d0)) then
+          call run_fail('h_factor must be positive')
+        endif
+        if (.not.(run_hfac.le.0.8d0*dble(n))) then
+          write(msg,'(a,i0,a,f0.1,a)') 'h_factor is too large for n'//
+     &      ' = ', n, ': h would exceed half the tube (at most ',
+     &      0.8d0*dble(n), ' left spacings)'
+          call run_fail(msg)
+        endif
+      endif
       if (sfrom.lt.0) call run_fail('series_from must not be '//
      &                              'negative')
       if (steps.ne.-huge(0)) then
@@ -232,11 +252,12 @@ c-----------------------------------------------------------------------
      &           sound_scale)
 c-----------------------------------------------------------------------
 c     Read the &run group of file fname.  The variables carry the
-c     defaults in and the values out.  This routine does not include
-c     param.inc, because the namelist keys print_step and save_step are
-c     PARAMETER names there.
+c     defaults in and the values out (h_factor through run.inc's
+c     run_hfac).  This routine does not include param.inc, because the
+c     namelist keys print_step and save_step are PARAMETER names there.
 c-----------------------------------------------------------------------
       implicit none
+      include 'run.inc'
       character*(*) fname, dir
       integer n, steps, pstep, sstep, series_from
       double precision dt, guard, speed_guard, sound_scale
@@ -244,13 +265,16 @@ c-----------------------------------------------------------------------
       integer print_step, save_step, ios, unit
       character*256 output_dir
       character*200 iom
+      double precision h_factor
       namelist /run/ n, dt, steps, print_step, save_step, output_dir,
      &     refine, vtk, series, series_from, guard, speed_guard,
      &     sound_scale
+      namelist /run/ h_factor
 
       print_step = pstep
       save_step = sstep
       output_dir = dir
+      h_factor = run_hfac
       open(newunit=unit, file=fname, status='old', action='read',
      &     iostat=ios)
       if (ios.ne.0) then
@@ -266,12 +290,13 @@ c-----------------------------------------------------------------------
      &    ': unknown key or bad value: '//trim(iom)//
      &    ' (keys: n, dt, steps, print_step, save_step, output_dir,'//
      &    ' refine, vtk, series, series_from, guard, speed_guard,'//
-     &    ' sound_scale)')
+     &    ' sound_scale, h_factor)')
       endif
       close(unit)
       pstep = print_step
       sstep = save_step
       dir = output_dir
+      run_hfac = h_factor
       end
 
 c-----------------------------------------------------------------------

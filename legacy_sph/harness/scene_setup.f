@@ -49,9 +49,16 @@ c-----------------------------------------------------------------------
       subroutine tube_finish(x, vx, mass, rho, p, u, itype, hsml,
      &           ntotal)
 c-----------------------------------------------------------------------
-c     After the book's shock tube set-up: the hard case of scene_case
-c     (tube_case, which may append particles: ntotal is in/out), then
-c     the grid limits for link_list.  Arguments as for shock_tube.
+c     After the book's shock tube set-up: the namelist's h_factor, the
+c     hard case of scene_case (tube_case, which may append particles:
+c     ntotal is in/out), then the grid limits for link_list.  Arguments
+c     as for shock_tube.
+c
+c     h_factor replaces the book's h = 0.015/fr, 8 left spacings, by
+c     h_factor left spacings, written as the book's h times h_factor/8:
+c     h_factor = 8 then keeps the book's bits (h_factor times the
+c     spacing as shock_tube computes it, 0.6/80 in single precision,
+c     would differ in the last bits: 0.6/80 rounds up, 0.015 down).
 c
 c     The tube's ends are free: the gas expands into vacuum, whose front
 c     moves at no more than 2c/(gamma-1) = 5.92 (left state, adiabatic
@@ -67,8 +74,15 @@ c-----------------------------------------------------------------------
       integer itype(maxn), ntotal
       double precision x(dim,maxn), vx(dim,maxn), mass(maxn),
      &     rho(maxn), p(maxn), u(maxn), hsml(maxn)
-      double precision tend
+      double precision tend, fl, fr
+      integer i, nt, nhigh
 
+      if (run_hfac.ne.-huge(1.d0)) then
+        call tube_size(nt, nhigh, fl, fr)
+        do i = 1, ntotal
+          hsml(i) = (0.015/fr)*(run_hfac/8.d0)
+        enddo
+      endif
       if (scene_case.ne.0) call tube_case(x, vx, mass, rho, p, u,
      &                                    itype, hsml, ntotal)
       if (run_asksteps) then
