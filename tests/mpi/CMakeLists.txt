@@ -57,3 +57,6 @@ if(TARGET bgrid_fortran_mpi)
     endforeach()
   endforeach()
 endif()
+
+# How it scales: the halo of 1 to 1024 ranks counted in one process, checked against real ranks.
+add_subdirectory(scale)
