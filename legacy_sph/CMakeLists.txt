@@ -231,3 +231,8 @@ endfunction()
 
 legacy_sph_bgrid_program(shock_tube_bgrid SCENE shock_tube NNPS 1)
 legacy_sph_bgrid_program(shear_cavity_bgrid SCENE shear_cavity NNPS 1)
+
+# The book's program over MPI ranks (legacy_sph/mpi/: shock_tube_mpi, shear_cavity_mpi).
+if(BGRID_ENABLE_MPI)
+  add_subdirectory(mpi)
+endif()

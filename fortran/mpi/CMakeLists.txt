@@ -4,6 +4,7 @@
 # type(MPI_Comm) and the integer handles of 'use mpi'). bgrid_mpi.mod is installed beside
 # bgrid.mod.
 if(NOT TARGET bgrid_mpi OR NOT BGRID_FORTRAN_MODULE)
+  set(BGRID_FORTRAN_MPI_MODULE FALSE CACHE INTERNAL "module bgrid_mpi is built")
   return()
 endif()
 find_package(MPI COMPONENTS Fortran)

@@ -58,5 +58,87 @@ if(TARGET bgrid_fortran_mpi)
   endforeach()
 endif()
 
+# The book's program over MPI ranks (legacy_sph/mpi/) against the one-process programs, every
+# output file byte for byte: mpi.<scene>_np<P> for the book runs (the tube's 40 steps, the
+# cavity's 500) and mpi.<scene>_scaled_np<P> for the 10,000-particle tube (100 steps) and the
+# 200 x 200 cavity (20 steps), with numbered copies of every save and, for the cavity, the VTK
+# files, on P = 1..4 ranks. A fixture runs the one-process programs once, with direct_find and
+# with the drop-in, which must agree (the scaled cavity with the drop-in only: direct_find's
+# O(N^2) search of 41,600 particles would take minutes). The partition interval differs between
+# the tests (1, 7, the default 10), since the files must not depend on it.
+if(TARGET shock_tube_mpi AND TARGET shear_cavity_mpi)
+  set(sph_dir ${CMAKE_CURRENT_BINARY_DIR}/sph)
+  file(WRITE ${sph_dir}/tube_scaled.nml
+    "&run n = 10000, dt = 0.00015, steps = 100, save_step = 25, series = .true. /\n")
+  file(WRITE ${sph_dir}/cavity_scaled.nml
+    "&run n = 200, refine = .true., steps = 20, save_step = 10, series = .true., vtk = .true. /\n")
+  # case|scene|stdin lines or -|namelist or -|reference programs|ranks:interval,... (lists with
+  # commas, which the script takes as separators, so that no argument holds a semicolon)
+  set(sph_cases
+    "shock_tube|shock_tube|40,0|-|shock_tube_direct,shock_tube_bgrid|1:10,2:1,3:7,4:10"
+    "shear_cavity|shear_cavity|500,0|-|shear_cavity_direct,shear_cavity_bgrid|1:10,2:7,3:1,4:10"
+    "shock_tube_scaled|shock_tube|-|tube_scaled.nml|shock_tube_direct,shock_tube_bgrid|1:10,2:7,3:1,4:10"
+    "shear_cavity_scaled|shear_cavity|-|cavity_scaled.nml|shear_cavity_bgrid|1:10,2:1,3:7,4:10")
+  foreach(case IN LISTS sph_cases)
+    string(REPLACE "|" ";" fields "${case}")
+    list(GET fields 0 name)
+    list(GET fields 1 scene)
+    list(GET fields 2 input)
+    list(GET fields 3 nml)
+    list(GET fields 4 refs)
+    list(GET fields 5 runs)
+    set(io "")
+    if(NOT input STREQUAL "-")
+      list(APPEND io -DSTDIN=${input})
+    endif()
+    if(NOT nml STREQUAL "-")
+      list(APPEND io -DNML=${sph_dir}/${nml})
+    endif()
+    set(work ${sph_dir}/${name})
+    set(programs "")
+    set(ref_dirs "")
+    set(k 0)
+    string(REPLACE "," ";" refs "${refs}")
+    foreach(ref IN LISTS refs)
+      math(EXPR k "${k} + 1")
+      string(APPEND programs ",$<TARGET_FILE:${ref}>")
+      string(APPEND ref_dirs ",${work}/ref_${k}")
+    endforeach()
+    add_test(NAME mpi.${name}_reference
+      COMMAND ${CMAKE_COMMAND} -DMODE=reference -DWORK=${work} -DPROGRAMS=${programs} ${io}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/sph_mpi_run.cmake)
+    set_tests_properties(mpi.${name}_reference PROPERTIES
+      TIMEOUT 120
+      FIXTURES_SETUP mpi_${name})
+    string(REPLACE "," ";" runs "${runs}")
+    foreach(run IN LISTS runs)
+      string(REPLACE ":" ";" run "${run}")
+      list(GET run 0 np)
+      list(GET run 1 every)
+      add_test(NAME mpi.${name}_np${np}
+        COMMAND ${CMAKE_COMMAND} -DMODE=mpi -DWORK=${work} -DPROGRAM=$<TARGET_FILE:${scene}_mpi>
+                -DNP=${np} -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DEVERY=${every}
+                -DREFS=${ref_dirs} ${io} -P ${CMAKE_CURRENT_SOURCE_DIR}/sph_mpi_run.cmake)
+      set_tests_properties(mpi.${name}_np${np} PROPERTIES
+        TIMEOUT 180
+        PROCESSORS ${np}
+        FIXTURES_REQUIRED mpi_${name}
+        ENVIRONMENT "${bgrid_mpi_test_environment}")
+    endforeach()
+  endforeach()
+
+  # The "run more?" answer over MPI: 20 steps, then 20 more, give the files of 40 in one go.
+  add_test(NAME mpi.shock_tube_run_more_np2
+    COMMAND ${CMAKE_COMMAND} -DMODE=mpi -DWORK=${sph_dir}/shock_tube_run_more
+            -DPROGRAM=$<TARGET_FILE:shock_tube_mpi> -DNP=2 -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+            -DEVERY=3 -DREFS=${sph_dir}/shock_tube/ref_1,${sph_dir}/shock_tube/ref_2
+            -DSTDIN=20,1,20,0 -P ${CMAKE_CURRENT_SOURCE_DIR}/sph_mpi_run.cmake)
+  set_tests_properties(mpi.shock_tube_run_more_np2 PROPERTIES
+    TIMEOUT 180
+    PROCESSORS 2
+    FIXTURES_REQUIRED mpi_shock_tube
+    ENVIRONMENT "${bgrid_mpi_test_environment}")
+endif()
+
 # How it scales: the halo of 1 to 1024 ranks counted in one process, checked against real ranks.
 add_subdirectory(scale)
