@@ -9,6 +9,7 @@
 #define BGRID_MPI_SCALE_HALO_MODEL_HPP
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -108,6 +109,7 @@ struct Ranks {
   std::vector<int> peers;             ///< ranks that send ghosts to each rank
   std::vector<std::vector<int>> gid;  ///< with keep_ids: the locals' global ids, then the ghosts'
                                       ///< (each part increasing, as the library orders them)
+  double bisect_seconds = 0;          ///< the bisection's time, which every rank spends
 };
 
 /// The ranks' figures for P ranks. With keep_ids the global ids of every rank's locals and
@@ -116,7 +118,10 @@ inline Ranks model(const Set& s, int P, bool keep_ids) {
   const int dim = s.dim;
   std::vector<int> order(s.n), owner(s.n);
   std::iota(order.begin(), order.end(), 0);
+  const auto t0 = std::chrono::steady_clock::now();
   bgrid_mpi_internal::bisect(dim, s.x, order, 0, s.n, 0, P, owner);
+  const double bisect_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   // After migration a rank holds its particles in increasing global-id order.
   std::vector<std::vector<int>> mine(P);
@@ -137,6 +142,7 @@ inline Ranks model(const Set& s, int P, bool keep_ids) {
 
   Ranks out;
   out.P = P;
+  out.bisect_seconds = bisect_seconds;
   out.ghosts.assign(P, 0);
   out.peers.assign(P, 0);
   for (int r = 0; r < P; ++r) out.local.push_back(static_cast<int>(mine[r].size()));

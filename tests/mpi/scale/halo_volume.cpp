@@ -19,16 +19,17 @@
 namespace {
 
 // The fields a distributed Liu & Liu step (summation density, physical viscosity, XSPH, as the
-// cavity runs) refreshes per ghost, in doubles and ints:
-//   the halo itself      x (dim doubles) and the global id (1 int);
-//   after the halo       the state the pair loops read of a neighbour: vx (dim), mass, rho, u
+// cavity runs) moves per ghost, in doubles and ints:
+//   the halo itself      x (dim doubles), h (1 double: a Liu program passes its hsml array, one h
+//                        per particle) and the global id (1 int);
+//   after the halo       the state the pair loops read of a neighbour: mass, vx (dim), u, rho
 //                        (dim + 3 doubles) and itype (1 int), from which the ghost's eta, p and c
 //                        follow locally (viscosity and the equation of state are per particle);
 //   after the density    rho (1 double);
-//   after the strain sum the viscous strain tensor of int_force, T_ab (dim (dim + 1) / 2
-//                        doubles), which only the owner can sum.
+//   in int_force         the viscous strain tensor T_ab (dim (dim + 1) / 2 doubles), a pair sum
+//                        that only the owner can complete.
 int step_doubles(int dim) {
-  return dim + (dim + 3) + 1 + dim * (dim + 1) / 2;
+  return dim + 1 + (dim + 3) + 1 + dim * (dim + 1) / 2;
 }
 constexpr int kStepInts = 2;
 
@@ -81,13 +82,14 @@ int main(int argc, char** argv) {
       "# reach of a rank's box, as bgrid_mpi_halo selects them; balance = local_max /\n"
       "# local_mean; peers: ranks a rank receives ghosts from.\n"
       "# upd_*: bytes one bgrid_mpi_update_ghosts_double of one field receives (8 per\n"
-      "# ghost), largest rank and all ranks. step_*: bytes a Liu step receives per ghost\n"
-      "# (halo x and gid; vx, mass, rho, u, itype; rho after the density; the strain\n"
-      "# tensor): 2-D 11 doubles + 2 ints = 96 B, 3-D 16 doubles + 2 ints = 136 B.\n"
+      "# ghost), largest rank and all ranks. step_*: the same for a Liu step (halo: x, h,\n"
+      "# gid; then mass, vx, u, rho, itype; rho after the density; the strain tensor):\n"
+      "# 2-D 12 doubles + 2 ints = 104 B per ghost, 3-D 17 doubles + 2 ints = 144 B.\n"
       "# part_rank: bytes every rank receives in one bgrid_mpi_partition (all N ids and\n"
-      "# coordinates, 4 + 8 dim per particle).\n"
+      "# coordinates, 4 + 8 dim per particle); bisect_s: seconds of the bisection, which\n"
+      "# every rank computes whole, on this machine (one core, loaded).\n"
       "# set dim N P local_max local_mean balance ghost_max ghost_mean ghost_per_local "
-      "peers_max peers_mean upd_max upd_total step_max step_total part_rank\n");
+      "peers_max peers_mean upd_max upd_total step_max step_total part_rank bisect_s\n");
   std::vector<halo_model::Set> sets;
   sets.push_back(halo_model::cavity(cavity_m));
   sets.push_back(halo_model::lattice3d(lattice_m));
@@ -121,11 +123,11 @@ int main(int argc, char** argv) {
       const double local_mean = static_cast<double>(local_sum) / P;
       const double ghost_mean = static_cast<double>(ghost_sum) / P;
       std::fprintf(
-          out, "%s %d %d %d %d %.1f %.4f %lld %.1f %.4f %d %.2f %lld %lld %lld %lld %lld\n",
+          out, "%s %d %d %d %d %.1f %.4f %lld %.1f %.4f %d %.2f %lld %lld %lld %lld %lld %.3f\n",
           s.name.c_str(), s.dim, s.n, P, local_max, local_mean, local_max / local_mean, ghost_max,
           ghost_mean, ghost_mean / local_mean, peer_max, static_cast<double>(peer_sum) / P,
           8 * ghost_max, 8 * ghost_sum, per_ghost * ghost_max, per_ghost * ghost_sum,
-          static_cast<long long>(s.n) * (4 + 8 * s.dim));
+          static_cast<long long>(s.n) * (4 + 8 * s.dim), r.bisect_seconds);
       std::fflush(out);
       std::fprintf(stderr, "%s P = %d: %.2f s\n", s.name.c_str(), P, seconds);
     }
