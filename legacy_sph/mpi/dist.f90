@@ -10,9 +10,10 @@ module sph_dist_finder
   type(bgrid_mpi_finder), public, save :: finder
 end module sph_dist_finder
 
-! MPI, the finder, the partition interval; every rank but 0 then stays silent on standard output.
-! The interval comes from the environment variable SPH_MPI_PARTITION_EVERY (steps between two
-! partitions, default 10): the files do not depend on it, only the work does.
+! MPI, the finder and the partition interval, from the environment variable
+! SPH_MPI_PARTITION_EVERY (steps between two partitions, default 10): the files do not depend on
+! it, only the work does. A bad value, or a switch this driver cannot distribute, stops the run
+! on every rank with one line.
 subroutine dist_begin()
   use mpi_f08
   use sph_dist_finder

@@ -138,6 +138,16 @@ if(TARGET shock_tube_mpi AND TARGET shear_cavity_mpi)
     PROCESSORS 2
     FIXTURES_REQUIRED mpi_shock_tube
     ENVIRONMENT "${bgrid_mpi_test_environment}")
+
+  # A bad partition interval stops every rank with one line (and no rank waits).
+  add_test(NAME mpi.shock_tube_bad_interval_np2
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+            $<TARGET_FILE:shock_tube_mpi>)
+  set_tests_properties(mpi.shock_tube_bad_interval_np2 PROPERTIES
+    TIMEOUT 60
+    PROCESSORS 2
+    PASS_REGULAR_EXPRESSION "ERROR <<< : SPH_MPI_PARTITION_EVERY = 0 is not a step count >= 1"
+    ENVIRONMENT "${bgrid_mpi_test_environment};SPH_MPI_PARTITION_EVERY=0")
 endif()
 
 # How it scales: the halo of 1 to 1024 ranks counted in one process, checked against real ranks.
