@@ -29,6 +29,17 @@ legacy_sph_bgrid_program(accuracy_tube_bgrid SCENE shock_tube_fine NNPS 1)
 legacy_sph_bgrid_program(accuracy_tube_bgrid_quintic SCENE shock_tube_fine NNPS 1 PARAMS skf=3)
 legacy_sph_bgrid_program(accuracy_tube_bgrid_heat SCENE shock_tube_fine NNPS 1
   PARAMS heat_artificial=.true.)
+# The tube's h against its spacing (namelist h_factor, study/tube_pareto.sh) with the Gaussian
+# (skf = 2) and the quintic (skf = 3) for each search; the cubic spline is the programs above.
+foreach(k gauss:2 quintic:3)
+  string(REPLACE ":" ";" k ${k})
+  list(GET k 0 name)
+  list(GET k 1 skf)
+  legacy_sph_add_program(accuracy_tube_direct_${name} SCENE shock_tube_fine NNPS 1 PARAMS skf=${skf})
+  legacy_sph_add_program(accuracy_tube_linklist_${name} SCENE shock_tube_fine NNPS 2
+    PARAMS skf=${skf})
+endforeach()
+legacy_sph_bgrid_program(accuracy_tube_bgrid_gauss SCENE shock_tube_fine NNPS 1 PARAMS skf=2)
 legacy_sph_add_program(accuracy_cavity_direct SCENE shear_cavity NNPS 1)
 legacy_sph_add_program(accuracy_cavity_linklist SCENE shear_cavity NNPS 2)
 legacy_sph_bgrid_program(accuracy_cavity_bgrid SCENE shear_cavity NNPS 1)
@@ -224,3 +235,30 @@ accuracy_run(hard.sound_scale_two shear_cavity_bgrid "steps = 200, sound_scale =
 accuracy_same_files(hard.sound_scale_two.differs hard.sound_scale_two hard.book_cavity
   "hard.sound_scale_two;hard.book_cavity")
 set_tests_properties(hard.sound_scale_two.differs PROPERTIES WILL_FAIL TRUE)
+# h_factor (h in left spacings of the tube): 8 is the book's h byte for byte; 4 (at half the
+# book's dt, which is above the limit for that h) changes the run and is nearer the exact solution
+# at N = 400 than the book's h (measured L1 rho 6.77e-3, p 7.08e-3, v 1.00e-2, e 1.71e-2; the
+# bounds are 15 % above);
+# zero, negative, not a number, a kernel wider than the tube, the cavity and a hard case are refused.
+accuracy_run(hard.h_factor_eight shock_tube_bgrid "steps = 40, h_factor = 8.0")
+accuracy_same_files(hard.h_factor_eight.same_as_book hard.h_factor_eight hard.book_tube
+  "hard.h_factor_eight;hard.book_tube")
+accuracy_run(hard.h_factor_four shock_tube_bgrid "steps = 80, dt = 0.0025, h_factor = 4.0")
+accuracy_same_files(hard.h_factor_four.differs hard.h_factor_four hard.book_tube
+  "hard.h_factor_four;hard.book_tube")
+set_tests_properties(hard.h_factor_four.differs PROPERTIES WILL_FAIL TRUE)
+accuracy_check(hard.h_factor_four.l1 hard.h_factor_four
+  $<TARGET_FILE:accuracy_tube_error> --time 0.2 --dt 0.0025 --max rho=0.0078,p=0.0082,v=0.0115,e=0.0197
+  ${hard_work}/hard.h_factor_four)
+accuracy_run(hard.h_factor_zero shock_tube_bgrid "steps = 5, h_factor = 0.0"
+  EXPECT "h_factor must be positive")
+accuracy_run(hard.h_factor_negative shock_tube_bgrid "steps = 5, h_factor = -2.0"
+  EXPECT "h_factor must be positive")
+accuracy_run(hard.h_factor_nan shock_tube_bgrid "steps = 5, h_factor = NaN"
+  EXPECT "h_factor must be positive")
+accuracy_run(hard.h_factor_too_large shock_tube_bgrid "steps = 5, h_factor = 321.0"
+  EXPECT "h_factor is too large for n = 400: h would exceed half the tube .at most 320.0 left spacings")
+accuracy_run(hard.h_factor_cavity shear_cavity_bgrid "steps = 5, h_factor = 2.0"
+  EXPECT "h_factor is a key of the shock tube")
+accuracy_run(hard.h_factor_hard_case hard_strong_shock_bgrid "steps = 5, h_factor = 8.0"
+  EXPECT "h_factor applies to the book tube")
