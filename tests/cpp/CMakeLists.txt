@@ -10,7 +10,8 @@ add_executable(bgrid_cpp_tests
   c_api_test.cpp
   simd_isa_test.cpp
   work_split_test.cpp
-  concurrency_test.cpp)
+  concurrency_test.cpp
+  order_test.cpp)
 target_include_directories(bgrid_cpp_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/cpp/src)  # internal headers under test (exact_radius, simd_isa)

@@ -2,9 +2,11 @@
 // handling and the getters.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <climits>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bgrid/bgrid.h"
@@ -108,6 +110,62 @@ TEST(CApi, PairsOnlyAcceptsNullKernelArrays) {
             BGRID_ERROR_INVALID_ARGUMENT);
 }
 
+// Whether the pairs of a find are sorted by pair_i, then pair_j (the canonical order).
+bool sorted_by_i_then_j(const Arrays& a) {
+  for (int k = 1; k < a.niac; ++k) {
+    if (a.pi[k - 1] > a.pi[k] || (a.pi[k - 1] == a.pi[k] && a.pj[k - 1] >= a.pj[k])) return false;
+  }
+  return true;
+}
+
+// bgrid_set_order takes BGRID_ORDER_CANONICAL (0) and BGRID_ORDER_ANY (1) only. A NULL finder,
+// -1 and 2 are invalid arguments with a message, and leave the setting as it was: after the
+// canonical order was set, a find still gives the brute force's list in its order. (The any
+// order may be the canonical one, so its survival can be checked only by its contract.)
+TEST(CApi, SetOrderChecksItsArgument) {
+  EXPECT_EQ(BGRID_ORDER_CANONICAL, 0);
+  EXPECT_EQ(BGRID_ORDER_ANY, 1);
+  EXPECT_EQ(bgrid_set_order(nullptr, BGRID_ORDER_ANY), BGRID_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(bgrid_set_order(nullptr, BGRID_ORDER_CANONICAL), BGRID_ERROR_INVALID_ARGUMENT);
+
+  Finder f;
+  const PointSet s = bgrid_test::random_box(2, 2000, 1.0, 0.02, 8);
+  const PairListData want = brute_force(s, 1);
+  ASSERT_GT(want.niac, 1000);
+  for (int first : {BGRID_ORDER_CANONICAL, BGRID_ORDER_ANY}) {
+    ASSERT_EQ(bgrid_set_order(f.f, first), BGRID_OK);
+    EXPECT_STREQ(bgrid_last_error(f.f), "");
+    for (int bad : {-1, 2, 1000, INT_MIN}) {
+      EXPECT_EQ(bgrid_set_order(f.f, bad), BGRID_ERROR_INVALID_ARGUMENT) << "order " << bad;
+      EXPECT_NE(std::string(bgrid_last_error(f.f)), "") << "order " << bad;
+    }
+    Arrays a(2, s.n, want.niac);
+    ASSERT_EQ(find(f.f, s, 1, want.niac, a), BGRID_OK) << bgrid_last_error(f.f);
+    ASSERT_EQ(a.niac, want.niac);
+    EXPECT_EQ(a.count, want.countiac);
+    if (first == BGRID_ORDER_CANONICAL) {
+      expect_same_pairs(want, as_list(a, 2), "canonical order kept after bad orders");
+    } else {
+      // The any order's contract: the brute force's pairs, each once, with i < j.
+      std::vector<std::pair<int, int>> got, expected;
+      for (int k = 0; k < a.niac; ++k) {
+        EXPECT_LT(a.pi[k], a.pj[k]);
+        got.push_back({a.pi[k], a.pj[k]});
+        expected.push_back({want.pair_i[k], want.pair_j[k]});
+      }
+      std::sort(got.begin(), got.end());
+      EXPECT_TRUE(got == expected)
+          << "any order kept after bad orders: not the brute force's pairs";
+    }
+  }
+  // Back to canonical from any: sorted again.
+  ASSERT_EQ(bgrid_set_order(f.f, BGRID_ORDER_CANONICAL), BGRID_OK);
+  Arrays a(2, s.n, want.niac);
+  ASSERT_EQ(find(f.f, s, 1, want.niac, a), BGRID_OK);
+  EXPECT_TRUE(sorted_by_i_then_j(a));
+  expect_same_pairs(want, as_list(a, 2), "canonical after any");
+}
+
 TEST(CApi, StatusCodesAndMessages) {
   Finder f;
   PointSet s = bgrid_test::random_box(2, 30, 1.0, 0.2, 7);
@@ -145,6 +203,7 @@ TEST(CApi, NullFinderIsHandledEverywhere) {
   const int div[1] = {2};
   EXPECT_EQ(bgrid_set_divisions(nullptr, 1, div), BGRID_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(bgrid_set_pairs_only(nullptr, 1), BGRID_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(bgrid_set_order(nullptr, BGRID_ORDER_ANY), BGRID_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(bgrid_set_threads(nullptr, 1), BGRID_ERROR_INVALID_ARGUMENT);
   int niac = 0;
   EXPECT_EQ(bgrid_find(nullptr, 1, 0, nullptr, 1, nullptr, 1, 0, &niac, nullptr, nullptr, nullptr,
