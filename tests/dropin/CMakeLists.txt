@@ -145,6 +145,46 @@ dropin_case(shock_tube.bgrid.divisions_env_invalid PROGRAM shock_tube_bgrid INPU
   ENVIRONMENT BGRID_DIVISIONS=many
   EXPECT_REGEX " >>> ERROR <<< : bgrid: BGRID_DIVISIONS = many is not a list of integers\n")
 
+# ---- The pair order from the environment -----------------------------------------------------
+# BGRID_ORDER=canonical and an empty value keep direct_find's order, so the files stay the golden
+# ones byte for byte (unset: the book runs above). BGRID_ORDER=any gives the same pairs with the
+# same w and dwdx in another order, so only the sums over the pairs (density, forces, energy)
+# round differently, by an ulp or so per sum and step. The files print 8 digits; the tolerance
+# is the one the legacy link_list's runs, which also sum in another order, meet against the same
+# files: RTOL 1e-6 for the values the physics sets, ATOL for those that are round-off themselves
+# (the velocities of the gas ahead of the waves, 1e-7 to 1e-16). With the pairs in a random
+# order, the tube at N = 6400 after 640 steps needs ATOL 1.7e-13 (study/order_any_tube.sh of
+# tests/accuracy runs it), the book tube of 40 steps and the book cavity none: their files stay
+# equal. An any order that is still the canonical one gives equal files and passes too.
+foreach(value canonical "")
+  if(value STREQUAL "")
+    set(tag empty)
+  else()
+    set(tag ${value})
+  endif()
+  dropin_case(shock_tube.bgrid.order_${tag} PROGRAM shock_tube_bgrid INPUT 40 0
+    ENVIRONMENT "BGRID_ORDER=${value}" EXPECT_REGEX "search: direct_find" ${table_regex}
+    FILES ${book_files} SAME_AS ${golden}/shock_tube)
+endforeach()
+foreach(variant bgrid bgrid_own_kernel bgrid_linklist)
+  dropin_case(shock_tube.${variant}.order_any PROGRAM shock_tube_${variant} INPUT 40 0
+    ENVIRONMENT BGRID_ORDER=any EXPECT_REGEX ${table_regex}
+    FILES ${book_files} CLOSE_TO ${golden}/shock_tube RTOL 1e-6 ATOL 1e-12)
+endforeach()
+dropin_case(shear_cavity.bgrid.order_any PROGRAM shear_cavity_bgrid INPUT 500 0
+  ENVIRONMENT BGRID_ORDER=any EXPECT_REGEX ${table_regex} "Total pairs : +12094"
+  FILES ${book_files} ${vp_files} CLOSE_TO ${golden}/shear_cavity RTOL 1e-6 ATOL 1e-15)
+# Another value stops at the first search, before the first time step, with the drop-in's
+# message naming the variable and the values it takes (a plain stop, as the drop-in's other
+# errors and the legacy routines stop).
+foreach(value bogus ANY "any,canonical")
+  string(MAKE_C_IDENTIFIER "${value}" tag)
+  dropin_case(shock_tube.bgrid.order_invalid_${tag} PROGRAM shock_tube_bgrid INPUT 40 0
+    ENVIRONMENT "BGRID_ORDER=${value}"
+    EXPECT_REGEX " >>> ERROR <<< : bgrid: BGRID_ORDER = ${value} is not canonical or any\n$"
+    REJECT_REGEX "Are you going to run more")
+endforeach()
+
 # ---- The legacy overflow messages and stop ------------------------------------------------------
 legacy_sph_add_program(dropin_shock_tube_direct_small SCENE shock_tube NNPS 1
   PARAMS max_interaction=1000)
