@@ -152,10 +152,10 @@ dropin_case(shock_tube.bgrid.divisions_env_invalid PROGRAM shock_tube_bgrid INPU
 # round differently, by an ulp or so per sum and step. The files print 8 digits; the tolerance
 # is the one the legacy link_list's runs, which also sum in another order, meet against the same
 # files: RTOL 1e-6 for the values the physics sets, ATOL for those that are round-off themselves
-# (the velocities of the gas ahead of the waves, 1e-7 to 1e-16). With the pairs in a random
-# order, the tube at N = 6400 after 640 steps needs ATOL 1.7e-13 (study/order_any_tube.sh of
-# tests/accuracy runs it), the book tube of 40 steps and the book cavity none: their files stay
-# equal. An any order that is still the canonical one gives equal files and passes too.
+# (the velocities of the gas ahead of the waves, 1e-7 to 1e-16). With a test build of the
+# library whose any order shuffled the pairs at random, the tube at N = 6400 after 640 steps
+# (tests/accuracy/study/order_any_tube.sh) needed ATOL 1.7e-13, and the files of the book tube
+# and the book cavity stayed equal. An any order that is the canonical one passes too.
 foreach(value canonical "")
   if(value STREQUAL "")
     set(tag empty)
