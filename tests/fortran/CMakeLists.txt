@@ -33,6 +33,14 @@ add_test(NAME fortran.test_module_error_stop
           "-DREGEX=bgrid: particle 3: x\\(1\\) is NaN"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error_stop.cmake)
 set_tests_properties(fortran.test_module_error_stop PROPERTIES FAIL_REGULAR_EXPRESSION "NOT STOPPED")
+add_executable(test_module_order_error_stop test_module_order_error_stop.f90)
+target_link_libraries(test_module_order_error_stop PRIVATE bgrid_fortran bgrid_warnings)
+add_test(NAME fortran.test_module_order_error_stop
+  COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:test_module_order_error_stop>
+          "-DREGEX=bgrid: find: order = 7 is neither BGRID_ORDER_CANONICAL \\(0\\) nor BGRID_ORDER_ANY \\(1\\)"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error_stop.cmake)
+set_tests_properties(fortran.test_module_order_error_stop PROPERTIES
+  FAIL_REGULAR_EXPRESSION "NOT STOPPED")
 
 # Creating and destroying finders many times leaks nothing (valgrind, definite and indirect
 # leaks; the OpenMP runtime's thread pool is reachable, not lost).
