@@ -20,7 +20,8 @@ if(NOT BGRID_SANITIZE)
     endforeach()
   endforeach()
   list(APPEND targets test_version test_module_vs_brute_force test_module_errors
-       test_module_lifecycle test_module_error_stop bgrid_fortran_bridge_tests)
+       test_module_lifecycle test_module_error_stop test_module_order
+       test_module_order_error_stop bgrid_fortran_bridge_tests)
   foreach(scene shock_tube shear_cavity)
     foreach(variant bgrid bgrid_own_kernel bgrid_linklist bgrid_own_kernel_linklist linklist)
       list(APPEND targets ${scene}_${variant})
