@@ -33,17 +33,24 @@ if(NOT _old STREQUAL _text)
   file(WRITE ${_generated} "${_text}")
 endif()
 
-set(_dir ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(scene shock_tube shear_cavity)
-  legacy_sph_add_program(${scene}_mpi SCENE ${scene} NNPS 1
-    REPLACE sph.f ${_dir}/sph.f
-            time_integration.f ${_dir}/time_integration.f
-            single_step.f ${_dir}/single_step.f
-            internal_force.f ${_generated}
-    SOURCES ${_dir}/dist.f90 ${_dir}/dist_io.f
+# legacy_sph_mpi_program(<name> SCENE <scene> [PARAMS ...]): any scene over MPI ranks, with the
+# options of legacy_sph_add_program (the tests build the hard cases with it).
+set(LEGACY_SPH_MPI_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "legacy_sph/mpi source folder")
+set(LEGACY_SPH_MPI_INT_FORCE ${_generated} CACHE INTERNAL "int_force with the ghost update")
+function(legacy_sph_mpi_program name)
+  set(dir ${LEGACY_SPH_MPI_DIR})
+  legacy_sph_add_program(${name} ${ARGN} NNPS 1
+    REPLACE sph.f ${dir}/sph.f
+            time_integration.f ${dir}/time_integration.f
+            single_step.f ${dir}/single_step.f
+            internal_force.f ${LEGACY_SPH_MPI_INT_FORCE}
+    SOURCES ${dir}/dist.f90 ${dir}/dist_io.f
     LINK bgrid_fortran_mpi MPI::MPI_Fortran)
-  target_include_directories(${scene}_mpi PRIVATE ${_dir})
+  target_include_directories(${name} PRIVATE ${dir})
   # dist.f90's module is compiled by each program, so each writes it to a folder of its own.
-  set_target_properties(${scene}_mpi PROPERTIES
-    Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modules_${scene})
-endforeach()
+  set_target_properties(${name} PROPERTIES
+    Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modules_${name})
+endfunction()
+
+legacy_sph_mpi_program(shock_tube_mpi SCENE shock_tube)
+legacy_sph_mpi_program(shear_cavity_mpi SCENE shear_cavity)

@@ -62,27 +62,37 @@ endif()
 # output file byte for byte: mpi.<scene>_np<P> for the book runs (the tube's 40 steps, the
 # cavity's 500) and mpi.<scene>_scaled_np<P> for the 10,000-particle tube (100 steps) and the
 # 200 x 200 cavity (20 steps), with numbered copies of every save and, for the cavity, the VTK
-# files, on P = 1..4 ranks. A fixture runs the one-process programs once, with direct_find and
+# files, on P = 1..4 ranks, and mpi.far_tube_np3, mpi.coincident_cavity_np2 for two hard cases. A fixture runs the one-process programs once, with direct_find and
 # with the drop-in, which must agree (the scaled cavity with the drop-in only: direct_find's
 # O(N^2) search of 41,600 particles would take minutes). The partition interval differs between
-# the tests (1, 7, the default 10), since the files must not depend on it.
+# the tests (1, 3, 5, 7, the default 10), since the files must not depend on it; a partition at
+# every step, the dearest, runs on the tubes.
 if(TARGET shock_tube_mpi AND TARGET shear_cavity_mpi)
   set(sph_dir ${CMAKE_CURRENT_BINARY_DIR}/sph)
   file(WRITE ${sph_dir}/tube_scaled.nml
     "&run n = 10000, dt = 0.00015, steps = 100, save_step = 25, series = .true. /\n")
   file(WRITE ${sph_dir}/cavity_scaled.nml
     "&run n = 200, refine = .true., steps = 20, save_step = 10, series = .true., vtk = .true. /\n")
-  # case|scene|stdin lines or -|namelist or -|reference programs|ranks:interval,... (lists with
-  # commas, which the script takes as separators, so that no argument holds a semicolon)
+  # Two hard cases of tests/accuracy (its one-process programs are the references), with the
+  # stability guard on, which then checks the gathered state at every step on rank 0.
+  legacy_sph_mpi_program(hard_far_tube_mpi SCENE far_tube)
+  legacy_sph_mpi_program(hard_coincident_cavity_mpi SCENE coincident_cavity)
+  file(WRITE ${sph_dir}/far_tube.nml "&run steps = 40, save_step = 20, guard = 0.01 /\n")
+  file(WRITE ${sph_dir}/coincident_cavity.nml
+    "&run steps = 200, save_step = 100, guard = 0.01, speed_guard = 10 /\n")
+  # case|MPI program|stdin lines or -|namelist or -|reference programs|ranks:interval,... (lists
+  # with commas, which the script takes as separators, so that no argument holds a semicolon)
   set(sph_cases
-    "shock_tube|shock_tube|40,0|-|shock_tube_direct,shock_tube_bgrid|1:10,2:1,3:7,4:10"
-    "shear_cavity|shear_cavity|500,0|-|shear_cavity_direct,shear_cavity_bgrid|1:10,2:7,3:1,4:10"
-    "shock_tube_scaled|shock_tube|-|tube_scaled.nml|shock_tube_direct,shock_tube_bgrid|1:10,2:7,3:1,4:10"
-    "shear_cavity_scaled|shear_cavity|-|cavity_scaled.nml|shear_cavity_bgrid|1:10,2:1,3:7,4:10")
+    "shock_tube|shock_tube_mpi|40,0|-|shock_tube_direct,shock_tube_bgrid|1:10,2:1,3:7,4:10"
+    "shear_cavity|shear_cavity_mpi|500,0|-|shear_cavity_direct,shear_cavity_bgrid|1:10,2:7,3:10,4:10"
+    "shock_tube_scaled|shock_tube_mpi|-|tube_scaled.nml|shock_tube_direct,shock_tube_bgrid|1:10,2:7,3:1,4:10"
+    "shear_cavity_scaled|shear_cavity_mpi|-|cavity_scaled.nml|shear_cavity_bgrid|1:10,2:10,3:7,4:10"
+    "far_tube|hard_far_tube_mpi|-|far_tube.nml|hard_far_tube_direct,hard_far_tube_bgrid|3:1"
+    "coincident_cavity|hard_coincident_cavity_mpi|-|coincident_cavity.nml|hard_coincident_cavity_direct,hard_coincident_cavity_bgrid|2:10")
   foreach(case IN LISTS sph_cases)
     string(REPLACE "|" ";" fields "${case}")
     list(GET fields 0 name)
-    list(GET fields 1 scene)
+    list(GET fields 1 program)
     list(GET fields 2 input)
     list(GET fields 3 nml)
     list(GET fields 4 refs)
@@ -116,7 +126,7 @@ if(TARGET shock_tube_mpi AND TARGET shear_cavity_mpi)
       list(GET run 0 np)
       list(GET run 1 every)
       add_test(NAME mpi.${name}_np${np}
-        COMMAND ${CMAKE_COMMAND} -DMODE=mpi -DWORK=${work} -DPROGRAM=$<TARGET_FILE:${scene}_mpi>
+        COMMAND ${CMAKE_COMMAND} -DMODE=mpi -DWORK=${work} -DPROGRAM=$<TARGET_FILE:${program}>
                 -DNP=${np} -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DEVERY=${every}
                 -DREFS=${ref_dirs} ${io} -P ${CMAKE_CURRENT_SOURCE_DIR}/sph_mpi_run.cmake)
       set_tests_properties(mpi.${name}_np${np} PROPERTIES
@@ -137,6 +147,29 @@ if(TARGET shock_tube_mpi AND TARGET shear_cavity_mpi)
     TIMEOUT 180
     PROCESSORS 2
     FIXTURES_REQUIRED mpi_shock_tube
+    ENVIRONMENT "${bgrid_mpi_test_environment}")
+
+  # The guards on the gathered state: the cavity at 3 times the book's dt, saved at every step,
+  # stops at the same step with the same message, having written the same files.
+  file(WRITE ${sph_dir}/cavity_guard.nml
+    "&run dt = 1.5e-4, steps = 200, save_step = 1, guard = 0.01, speed_guard = 10.0 /\n")
+  set(work ${sph_dir}/cavity_guard)
+  add_test(NAME mpi.shear_cavity_guard_reference
+    COMMAND ${CMAKE_COMMAND} -DMODE=reference -DWORK=${work} -DEXPECT_FAIL=1
+            -DPROGRAMS=$<TARGET_FILE:shear_cavity_bgrid> -DNML=${sph_dir}/cavity_guard.nml
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/sph_mpi_run.cmake)
+  set_tests_properties(mpi.shear_cavity_guard_reference PROPERTIES
+    TIMEOUT 120
+    FIXTURES_SETUP mpi_shear_cavity_guard)
+  add_test(NAME mpi.shear_cavity_guard_np3
+    COMMAND ${CMAKE_COMMAND} -DMODE=mpi -DWORK=${work} -DEXPECT_FAIL=1
+            -DPROGRAM=$<TARGET_FILE:shear_cavity_mpi> -DNP=3 -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+            -DEVERY=5 -DREFS=${work}/ref_1 -DNML=${sph_dir}/cavity_guard.nml
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/sph_mpi_run.cmake)
+  set_tests_properties(mpi.shear_cavity_guard_np3 PROPERTIES
+    TIMEOUT 180
+    PROCESSORS 3
+    FIXTURES_REQUIRED mpi_shear_cavity_guard
     ENVIRONMENT "${bgrid_mpi_test_environment}")
 
   # A bad partition interval stops every rank with one line (and no rank waits).

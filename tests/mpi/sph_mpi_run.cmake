@@ -10,7 +10,8 @@
 #     and checks that every file it wrote is byte for byte the file of each reference folder,
 #     and that it wrote the same set of files.
 #
-# STDIN is the program's standard input, one element a line (the step count, the "run
+# With -DEXPECT_FAIL=1 every run must stop with one error line (' >>> ERROR <<< : ...'), the
+# same in all. STDIN is the program's standard input, one element a line (the step count, the "run
 # more?" answers); NML a namelist file given as the one argument.
 cmake_minimum_required(VERSION 3.16)
 
@@ -36,7 +37,27 @@ function(run_in dir label)
     OUTPUT_FILE ${dir}/stdout.txt
     ERROR_VARIABLE err
     RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
+  if(EXPECT_FAIL)
+    # The run must stop with the program's one error line, which is kept for the comparison
+    # (mpiexec adds lines of its own about the failed process).
+    string(FIND "${err}" ">>> ERROR <<<" first)
+    string(FIND "${err}" ">>> ERROR <<<" last REVERSE)
+    if(rc EQUAL 0 OR first EQUAL -1)
+      message(FATAL_ERROR "${label}: '${ARGN} ${args}' in ${dir} did not stop with an error "
+                          "(${rc}):\n${err}")
+    endif()
+    if(NOT first EQUAL last)
+      message(FATAL_ERROR "${label}: more than one error line:\n${err}")
+    endif()
+    # The line of the error (its message may hold semicolons, so it is no CMake list).
+    string(SUBSTRING "${err}" ${first} -1 lines)
+    string(FIND "${lines}" "\n" end)
+    if(NOT end EQUAL -1)
+      string(SUBSTRING "${lines}" 0 ${end} lines)
+    endif()
+    file(WRITE ${dir}/error.txt "${lines}\n")
+    message(STATUS "${label}: stopped with: ${lines}")
+  elseif(NOT rc EQUAL 0)
     message(FATAL_ERROR "${label}: '${ARGN} ${args}' in ${dir} failed (${rc}):\n${err}")
   endif()
   file(GLOB files RELATIVE ${dir}/data ${dir}/data/*)
@@ -61,6 +82,15 @@ function(same_files a b label)
       message(FATAL_ERROR "${label}: ${f} differs: ${out}")
     endif()
   endforeach()
+  if(EXPECT_FAIL)
+    execute_process(COMMAND cmp ${a}/error.txt ${b}/error.txt
+      OUTPUT_VARIABLE out ERROR_VARIABLE out RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      file(READ ${a}/error.txt ea)
+      file(READ ${b}/error.txt eb)
+      message(FATAL_ERROR "${label}: the error differs:\n${ea}${eb}")
+    endif()
+  endif()
   list(LENGTH fa n)
   message(STATUS "${label}: ${n} files byte-identical to ${b}/data (${fa})")
 endfunction()
