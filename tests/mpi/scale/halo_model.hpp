@@ -110,6 +110,8 @@ struct Ranks {
   std::vector<std::vector<int>> gid;  ///< with keep_ids: the locals' global ids, then the ghosts'
                                       ///< (each part increasing, as the library orders them)
   double bisect_seconds = 0;          ///< the bisection's time, which every rank spends
+  double select_seconds = 0;          ///< rank 0's ghost selection against all P boxes, as the
+                                      ///< library runs it (O(n P) = O(N) per rank)
 };
 
 /// The ranks' figures for P ranks. With keep_ids the global ids of every rank's locals and
@@ -154,6 +156,13 @@ inline Ranks model(const Set& s, int P, bool keep_ids) {
   const double reach_bound = (s.skf == 1 ? 2.0 : 3.0) * hmax * (1 + 1e-6);
   std::vector<double> seen(boxes.size());
   std::vector<int> counts, index;
+  {
+    const auto t1 = std::chrono::steady_clock::now();
+    bgrid_mpi_internal::select_ghosts(dim, out.local[0], xr[0].data(), hr[0].data(), uniform_h,
+                                      hmax, s.skf, 0, P, boxes.data(), counts, index);
+    out.select_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  }
   for (int src = 0; src < P; ++src) {
     const double* a = &boxes[static_cast<std::size_t>(src) * 7];
     seen = boxes;

@@ -87,9 +87,11 @@ int main(int argc, char** argv) {
       "# 2-D 12 doubles + 2 ints = 104 B per ghost, 3-D 17 doubles + 2 ints = 144 B.\n"
       "# part_rank: bytes every rank receives in one bgrid_mpi_partition (all N ids and\n"
       "# coordinates, 4 + 8 dim per particle); bisect_s: seconds of the bisection, which\n"
-      "# every rank computes whole, on this machine (one core, loaded).\n"
+      "# every rank computes whole, and select_s: of rank 0's ghost selection, which tests\n"
+      "# each local particle against the box of every rank (both on one core of this machine,\n"
+      "# loaded).\n"
       "# set dim N P local_max local_mean balance ghost_max ghost_mean ghost_per_local "
-      "peers_max peers_mean upd_max upd_total step_max step_total part_rank bisect_s\n");
+      "peers_max peers_mean upd_max upd_total step_max step_total part_rank bisect_s select_s\n");
   std::vector<halo_model::Set> sets;
   sets.push_back(halo_model::cavity(cavity_m));
   sets.push_back(halo_model::lattice3d(lattice_m));
@@ -123,11 +125,12 @@ int main(int argc, char** argv) {
       const double local_mean = static_cast<double>(local_sum) / P;
       const double ghost_mean = static_cast<double>(ghost_sum) / P;
       std::fprintf(
-          out, "%s %d %d %d %d %.1f %.4f %lld %.1f %.4f %d %.2f %lld %lld %lld %lld %lld %.3f\n",
+          out,
+          "%s %d %d %d %d %.1f %.4f %lld %.1f %.4f %d %.2f %lld %lld %lld %lld %lld %.3f %.4f\n",
           s.name.c_str(), s.dim, s.n, P, local_max, local_mean, local_max / local_mean, ghost_max,
           ghost_mean, ghost_mean / local_mean, peer_max, static_cast<double>(peer_sum) / P,
           8 * ghost_max, 8 * ghost_sum, per_ghost * ghost_max, per_ghost * ghost_sum,
-          static_cast<long long>(s.n) * (4 + 8 * s.dim), r.bisect_seconds);
+          static_cast<long long>(s.n) * (4 + 8 * s.dim), r.bisect_seconds, r.select_seconds);
       std::fflush(out);
       std::fprintf(stderr, "%s P = %d: %.2f s\n", s.name.c_str(), P, seconds);
     }

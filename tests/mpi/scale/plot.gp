@@ -53,21 +53,26 @@ plot 'halo_volume.dat' index 0 using 4:($15 > 0 ? $15 : NaN) with linespoints lw
 unset multiplot
 
 set output 'step_time.png'
-set terminal pngcairo size 800,520 font ",11"
+set terminal pngcairo size 1200,520 font ",11"
 unset logscale
 unset format
 set xrange [*:*]
 set yrange [0:*]
 set xtics auto
-set title "distributed part of a cavity step on this machine (slowest rank, median)"
 set ylabel "seconds per step"
 set xlabel ""
 set style data histograms
 set style histogram rowstacked
 set style fill solid 0.8 border -1
 set boxwidth 0.6
-set key top left
-plot 'step_time.dat' using 6:xticlabels(sprintf("%d² on %d", $2, $4)) title 'partition + migrate', \
-     '' using 7 title 'halo', \
-     '' using 8 title 'find', \
-     '' using 9 title 'ghost updates'
+set key top left box opaque
+set multiplot layout 1,2 title "the shear cavity per step on this machine (2 shared cores, one thread per rank; median)"
+set title "shear\\_cavity\\_mpi, the whole Liu step"
+plot 'step_time.dat' index 0 using 6:xticlabels(sprintf("%d² on %d", $2, $4)) title 'neighbour search (rank 0)', \
+     '' index 0 using ($5 - $6) title 'the rest of the step'
+set title "bgrid\\_mpi\\_step\\_time, the distributed part alone (slowest rank)"
+plot 'step_time.dat' index 1 using 6:xticlabels(sprintf("%d² on %d", $2, $4)) title 'partition + migrate', \
+     '' index 1 using 7 title 'halo', \
+     '' index 1 using 8 title 'find', \
+     '' index 1 using 9 title 'ghost updates'
+unset multiplot
