@@ -4,7 +4,7 @@
 // the canonical run; countiac is the same. The order itself may be anything and may change with
 // the thread count. Covered: 1-, 2- and 3-D, one h and one h per particle, skf 1 to 3, 1 and 2
 // threads, lattices in order and shuffled, jittered, clustered and coincident particles, 0 to
-// about 2e5 particles (past the sizes where the search runs in parallel, 20,000, and writes with
+// 140,000 particles (past the sizes where the search runs in parallel, 20,000, and writes with
 // streaming stores, 131,072), pairs-only mode, overflow of the caller's arrays (guard cells past
 // the capacity), and switching the order back and forth on one finder.
 #include <gtest/gtest.h>
