@@ -285,10 +285,13 @@ void set_cursors(int part, int parts, std::int64_t cells, const std::int64_t* ce
 }
 
 // Phase 4, register: appends the part's particles (a contiguous range) to the outer lists of
-// the cells they reach, at the part's cursors; pos[j] is j's place in its own cell's list.
+// the cells they reach, at the part's cursors; pos[j] is j's place in its own cell's list. With
+// `rank` (cell order) the lists receive, and pos is indexed by, the particles' new numbers; they
+// are still appended in index order.
 template <int Dim>
 void register_part(int part, int parts, std::int64_t n, const Shape& s, const GridStorage& g,
-                   std::int64_t* counts, std::int64_t* pos, std::int32_t* outer) {
+                   const std::int32_t* rank, std::int64_t* counts, std::int64_t* pos,
+                   std::int32_t* outer) {
   const std::int32_t* inner = g.inner.data();
   const std::uint8_t* span = g.span.data();
   std::int64_t* cursor = counts + part * s.cells;
@@ -296,18 +299,70 @@ void register_part(int part, int parts, std::int64_t n, const Shape& s, const Gr
   split_range(n, parts, part, b, e);
   for (std::int64_t j = b; j < e; ++j) {
     const std::int64_t own = inner[j];
+    const std::int32_t id = rank != nullptr ? rank[j] : static_cast<std::int32_t>(j);
     // The own cell's cursor is read before the loop: cells before it are other cells.
-    pos[j] = cursor[own];
-    register_particle<Dim>(static_cast<std::int32_t>(j), own, span + j * 2 * Dim, s.geometry.stride,
-                           cursor, outer);
+    pos[id] = cursor[own];
+    register_particle<Dim>(id, own, span + j * 2 * Dim, s.geometry.stride, cursor, outer);
   }
+}
+
+// Whether the index order is local in space: most particles are in the cell of the particle
+// before them or in a cell next to it along the fastest axis. Then the search in index order
+// reads the coordinates of a cell's candidates from a few nearby places, and the canonical order
+// comes for free; otherwise (say, particles numbered at random, or after much mixing) every
+// candidate is a cache miss, and the search runs faster in cell order.
+bool index_order_is_local(const std::int32_t* inner, std::int64_t n) {
+  if (n < 2) return true;
+  // A sample of a few thousand neighbouring pairs decides as well as all of them.
+  const std::int64_t step = std::max<std::int64_t>(1, n / 4096);
+  std::int64_t near = 0, tried = 0;
+  for (std::int64_t j = 0; j + 1 < n; j += step) {
+    const std::int64_t d = static_cast<std::int64_t>(inner[j + 1]) - inner[j];
+    near += (d >= -1 && d <= 1) ? 1 : 0;
+    ++tried;
+  }
+  return 2 * near >= tried;
+}
+
+// The cell order: a stable counting sort of the particles by inner cell, which gives each
+// particle its new number (rank) and each new number its particle (perm). Leaves in
+// g.cell_counts the first new number of each cell.
+void sort_counts(std::int64_t n, std::int64_t cells, GridStorage& g) {
+  const std::int32_t* inner = g.inner.data();
+  std::int32_t* count = g.cell_counts.ensure(cells + 1);
+  std::int32_t* rank = g.rank.ensure(n);
+  std::int32_t* perm = g.perm.ensure(n);
+  std::fill(count, count + cells + 1, 0);
+  for (std::int64_t j = 0; j < n; ++j) ++count[inner[j]];
+  std::int32_t sum = 0;
+  for (std::int64_t c = 0; c < cells; ++c) {
+    sum += count[c];
+    count[c] = sum;  // one past the end of cell c
+  }
+  count[cells] = sum;
+  // Backwards, so that each cell keeps index order; count[c] ends at the start of cell c.
+  for (std::int64_t j = n - 1; j >= 0; --j) {
+    const std::int32_t r = --count[inner[j]];
+    rank[j] = r;
+    perm[r] = static_cast<std::int32_t>(j);
+  }
+}
+
+// inner by new number (after the registration, which reads it by caller's index): the cells in
+// order, each repeated for its particles.
+void renumber_inner(std::int64_t n, std::int64_t cells, GridStorage& g) {
+  std::int32_t* inner = g.inner.data();
+  const std::int32_t* first = g.cell_counts.data();
+  (void)n;
+  for (std::int64_t c = 0; c < cells; ++c)
+    std::fill(inner + first[c], inner + first[c + 1], static_cast<std::int32_t>(c));
 }
 
 }  // namespace
 
 template <int Dim>
 bool build_grid(const double* x, std::int64_t n, const GridLayout& layout, std::int64_t max_cells,
-                int parts, GridStorage& g, double& cells_needed) {
+                int parts, GridOrder order, GridStorage& g, double& cells_needed) {
   static_assert(Dim >= 1 && Dim <= 3);
   Shape s = shape_of<Dim>(layout, max_cells);
   cells_needed = 0.0;
@@ -322,6 +377,15 @@ bool build_grid(const double* x, std::int64_t n, const GridLayout& layout, std::
   std::int32_t* outer = g.outer.ensure(total_regs);
   std::int64_t* pos = g.pos.ensure(n);
   std::int64_t* cell_sums = g.part_sums.data();  // reused: the per-part totals are consumed
+  // The registration reads inner by caller's index; the cell order's inner (by new number) is
+  // written after it, from the counting sort's cursors.
+  g.cell_ordered = order == GridOrder::kCell ||
+                   (order == GridOrder::kAuto && !index_order_is_local(g.inner.data(), n));
+  const std::int32_t* rank = nullptr;
+  if (g.cell_ordered) {
+    sort_counts(n, cells, g);
+    rank = g.rank.data();
+  }
   // Phases 3 and 4 in one parallel region: each step needs the previous one complete for every
   // part, hence the barriers.
 #pragma omp parallel num_threads(parts)
@@ -336,16 +400,17 @@ bool build_grid(const double* x, std::int64_t n, const GridLayout& layout, std::
       set_cursors(part, parts, cells, cell_sums, counts, end);
 #pragma omp barrier
     for (int part = thread_index(); part < parts; part += team_size())
-      register_part<Dim>(part, parts, n, s, g, counts, pos, outer);
+      register_part<Dim>(part, parts, n, s, g, rank, counts, pos, outer);
   }
+  if (g.cell_ordered) renumber_inner(n, cells, g);
   return true;
 }
 
 template bool build_grid<1>(const double*, std::int64_t, const GridLayout&, std::int64_t, int,
-                            GridStorage&, double&);
+                            GridOrder, GridStorage&, double&);
 template bool build_grid<2>(const double*, std::int64_t, const GridLayout&, std::int64_t, int,
-                            GridStorage&, double&);
+                            GridOrder, GridStorage&, double&);
 template bool build_grid<3>(const double*, std::int64_t, const GridLayout&, std::int64_t, int,
-                            GridStorage&, double&);
+                            GridOrder, GridStorage&, double&);
 
 }  // namespace bgrid::detail

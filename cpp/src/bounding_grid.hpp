@@ -11,6 +11,13 @@
 
 namespace bgrid::detail {
 
+/// The particle numbering of a grid's outer lists and per-particle arrays.
+enum class GridOrder {
+  kIndex,  ///< the caller's particle indices
+  kCell,   ///< cell order: particles renumbered by inner cell (see GridStorage::perm)
+  kAuto    ///< cell order when the caller's index order is not local in space, else kIndex
+};
+
 /// The storage of a bounding grid; it persists in the finder so that calls reuse it.
 struct GridStorage {
   Buffer<std::int32_t> inner;     // per particle: its inner cell
@@ -22,17 +29,31 @@ struct GridStorage {
   Buffer<std::int32_t> outer;     // the outer lists, concatenated
   Buffer<std::int64_t> counts;    // per work part and cell: registrations, then cursors
   Buffer<std::int64_t> part_sums;
+  // Cell order only: the particles renumbered by inner cell (stably, so that each cell keeps
+  // index order). Every per-particle array above, and the ids in the outer lists, then use the
+  // new numbers; the outer lists stay sorted by the caller's index.
+  Buffer<std::int32_t> perm;         // new number -> caller's index
+  Buffer<std::int32_t> rank;         // caller's index -> new number
+  Buffer<std::int32_t> cell_counts;  // per cell: particles, then the counting sort's cursors
+  bool cell_ordered = false;
 
   std::int64_t cells = 0;  // number of cells, including one empty border layer per axis
   double bytes() const {
     return static_cast<double>(inner.bytes() + pos.bytes() + span.bytes() + coord.bytes() +
                                axis_map.bytes() + end.bytes() + outer.bytes() + counts.bytes() +
-                               part_sums.bytes());
+                               part_sums.bytes() + perm.bytes() + rank.bytes() +
+                               cell_counts.bytes());
   }
 };
 
 /**
  * Builds the grid of n particles x(Dim, n) for the given layout, in `parts` work parts (threads).
+ *
+ * With `order` kCell, or kAuto when the index order is not local in space, the particles are
+ * renumbered in cell order (g.cell_ordered, g.perm, g.rank): g.inner and g.pos are indexed by the
+ * new numbers and the outer lists hold new numbers, still sorted by the caller's index. A
+ * search in that order reads the coordinates of nearby particles from nearby memory, whatever
+ * order the caller's particles are in.
  *
  * Cells are stored densely. When the full grid has more than max_cells cells, the rows (along
  * each axis) that no particle reaches are dropped first; if that is still too many, or if a
@@ -44,7 +65,7 @@ struct GridStorage {
  */
 template <int Dim>
 bool build_grid(const double* x, std::int64_t n, const GridLayout& layout, std::int64_t max_cells,
-                int parts, GridStorage& g, double& cells_needed);
+                int parts, GridOrder order, GridStorage& g, double& cells_needed);
 
 }  // namespace bgrid::detail
 

@@ -13,6 +13,7 @@
 #include "bgrid/kernel.hpp"
 #include "bounding_grid.hpp"
 #include "buffer.hpp"
+#include "cell_order.hpp"
 #include "exact_radius.hpp"
 #include "grid_layout.hpp"
 #include "input_scan.hpp"
@@ -32,6 +33,10 @@ using detail::SearchOutput;
 // Below this many particles the input scans and the grid run on one thread: a parallel region
 // costs more than it saves. The output does not depend on it.
 constexpr std::int64_t kParallelGridMin = 50000;
+
+// From this many particles on the pair list is written with streaming stores (as the search
+// does; see stream_store.hpp).
+constexpr std::int64_t kStreamingStoresMin = 1 << 17;
 
 // The caller's coordinates x(dim, n), column-major as Fortran stores them: column j is particle
 // j + 1.
@@ -58,6 +63,14 @@ struct PairFinder::Impl {
   detail::SearchScratch search_scratch;
   Buffer<double> scan_results;
   Buffer<bool> scan_flags;
+  Buffer<double> cell_x, cell_h;  // cell order: the coordinates and h in the grid's numbering
+  Buffer<int> cell_counts;        // cell order: countiac by the grid's numbering
+  // The canonical order from a search in cell order: the pairs in cell order, then gathered.
+  Buffer<std::int32_t> cell_rows;
+  Buffer<std::int64_t> cell_row_begin, cell_sums;
+  Buffer<int> cell_pair_j;
+  Buffer<double> cell_w, cell_dwdx;
+  std::int64_t cell_capacity = 0;  // pairs the cell-order list has room for
 
   Status fail(Status s, const char* format, ...) {
     va_list args;
@@ -69,7 +82,10 @@ struct PairFinder::Impl {
 
   double bytes() const {
     return grid.bytes() +
-           static_cast<double>(search_scratch.bytes() + scan_results.bytes() + scan_flags.bytes());
+           static_cast<double>(search_scratch.bytes() + scan_results.bytes() + scan_flags.bytes() +
+                               cell_x.bytes() + cell_h.bytes() + cell_counts.bytes() +
+                               cell_rows.bytes() + cell_row_begin.bytes() + cell_sums.bytes() +
+                               cell_pair_j.bytes() + cell_w.bytes() + cell_dwdx.bytes());
   }
 
   Status check_arguments(const Particles& p, int skf, const PairList& out) {
@@ -189,10 +205,50 @@ struct PairFinder::Impl {
     for (;;) {
       detail::choose_axis_order(Dim, X.data(), n, layout);
       double needed = 0.0;
-      if (detail::build_grid<Dim>(X.data(), n, layout, max_cells, grid_parts, grid, needed)) break;
+      if (detail::build_grid<Dim>(X.data(), n, layout, max_cells, grid_parts,
+                                  detail::GridOrder::kAuto, grid, needed))
+        break;
       detail::coarsen_layout(Dim, bounds, needed, max_cells, layout);
     }
     for (int d = 0; d < Dim; ++d) used[d] = layout.n[d];
+  }
+
+  // The canonical order on a cell-ordered grid: the search in cell order writes its pairs into
+  // the finder's own list (grown, and the search repeated, when they do not fit; then kept for
+  // later calls), and they are gathered into the caller's arrays row by row in the caller's
+  // order. Returns the pair count.
+  template <int Dim>
+  std::int64_t canonical_from_cells(const SearchInput& in, std::int64_t n, const SearchOutput& out,
+                                    int* counts, detail::SearchOptions options, int parts) {
+    const bool kernel = !pairs_only;
+    options.rows = cell_rows.ensure(n);
+    for (;;) {
+      SearchOutput cell;
+      cell.capacity = cell_capacity;
+      cell.pair_j = cell_pair_j.ensure(cell_capacity);
+      cell.w = kernel ? cell_w.ensure(cell_capacity) : nullptr;
+      cell.dwdx =
+          kernel ? cell_dwdx.ensure(static_cast<std::size_t>(cell_capacity) * Dim) : nullptr;
+      const std::int64_t total =
+          detail::search_pairs<Dim>(in, n, cell, counts, options, search_scratch);
+      if (total <= cell_capacity) break;
+      cell_capacity = total + total / 8;
+      std::fill(counts, counts + n, 0);
+    }
+    detail::CellOrderPairs cell;
+    cell.rows = cell_rows.data();
+    cell.row_begin = cell_row_begin.ensure(n + 1);
+    cell.pair_j = cell_pair_j.data();
+    cell.w = kernel ? cell_w.data() : nullptr;
+    cell.dwdx = kernel ? cell_dwdx.data() : nullptr;
+    std::int64_t* sums = cell_sums.ensure(parts + 1);
+    // Nothing is written when the pairs do not fit: the count is all the caller gets then.
+    std::int64_t total = 0;
+    for (std::int64_t a = 0; a < n; ++a) total += cell.rows[a];
+    if (total > out.capacity) return total;
+    return detail::gather_rows<Dim>(cell, grid.rank.data(), n, parts, n >= kStreamingStoresMin,
+                                    sums, out.pair_i, out.pair_j, kernel ? out.w : nullptr,
+                                    kernel ? out.dwdx : nullptr);
   }
 
   template <int Dim>
@@ -217,9 +273,24 @@ struct PairFinder::Impl {
     const double scale = support_scale(kind);
     build_grid<Dim>(X, bounds, detail::support_radius(scale, hmax), threads);
 
+    // In cell order the search reads copies in the grid's numbering and counts by it.
+    const int parts = n >= kParallelGridMin ? threads : 1;
+    const double* xs = X.data();
+    const double* hs = p.h;
+    int* counts = out.countiac;
+    if (grid.cell_ordered) {
+      double* cx = cell_x.ensure(static_cast<std::size_t>(n) * Dim);
+      double* ch = uniform ? nullptr : cell_h.ensure(n);
+      detail::gather_cell_order<Dim>(X.data(), uniform ? nullptr : p.h, grid.perm.data(), n, parts,
+                                     cx, ch);
+      xs = cx;
+      if (!uniform) hs = ch;
+      counts = cell_counts.ensure(n);
+      std::fill(counts, counts + n, 0);
+    }
     SearchInput in;
-    in.filter.x = X.data();
-    in.filter.h = p.h;
+    in.filter.x = xs;
+    in.filter.h = hs;
     in.filter.scale = scale;
     in.filter.threshold =
         uniform ? detail::sqrt_threshold(detail::support_radius(scale, p.h[0])) : 0.0;
@@ -239,8 +310,14 @@ struct PairFinder::Impl {
     options.uniform = uniform;
     options.pairs_only = pairs_only;
     options.threads = threads;
-    const std::int64_t total =
-        detail::search_pairs<Dim>(in, n, so, out.countiac, options, search_scratch);
+    options.perm = grid.cell_ordered ? grid.perm.data() : nullptr;
+    std::int64_t total;
+    if (grid.cell_ordered && order == Order::kCanonical) {
+      total = canonical_from_cells<Dim>(in, n, so, counts, options, parts);
+    } else {
+      total = detail::search_pairs<Dim>(in, n, so, counts, options, search_scratch);
+    }
+    if (grid.cell_ordered) detail::scatter_counts(counts, grid.perm.data(), n, parts, out.countiac);
 
     required = total;
     out.niac = static_cast<int>(std::min<std::int64_t>(total, INT_MAX));

@@ -147,6 +147,8 @@ std::int64_t count_pairs(Isa isa, const SearchInput& in, std::int64_t i0, std::i
  *
  * Writes pairs from position k of the output, never past its capacity (the rest is only
  * counted), with kernel values when kKernel, and adds them to countiac when it is not null.
+ * With `perm` (a cell-ordered grid) the batches hold new numbers: countiac is counted by new
+ * number, and the pair list receives the caller's indices perm[.] + 1.
  */
 template <int Dim, KernelType Kind, bool kUniform, bool kKernel>
 struct WriteSink {
@@ -156,30 +158,49 @@ struct WriteSink {
   int* countiac;
   std::int64_t k;
   bool stream;  // streaming stores (large outputs); finish() must be called after the last batch
+  const std::int32_t* perm = nullptr;
+  std::int32_t* rows = nullptr;  // when set: rows[i] = the number of pairs of particle i
   KernelFactors uniform_factors{};
   bool have_factors = false;
 
   WriteSink(const SearchInput& input, const SearchOutput& output, int* counts, std::int64_t k0,
-            bool streaming)
-      : in(input), out(output), countiac(counts), k(k0), stream(streaming) {}
+            bool streaming, const std::int32_t* renumber = nullptr)
+      : in(input), out(output), countiac(counts), k(k0), stream(streaming), perm(renumber) {}
+
+  // The factors of the one h, once there is a pair: the legacy code computes them for each pair,
+  // and for no pair at all it raises none of the exceptions that, say, 15/(7 pi h h) with
+  // h*h = 0 would.
+  inline void need_factors(int pairs) {
+    if constexpr (kUniform && kKernel) {
+      if (!have_factors && pairs > 0) {
+        uniform_factors = Kernel::factors(in.h0);
+        have_factors = true;
+      }
+    }
+  }
+
+  // The caller's indices of the first mw pairs of a batch in new numbers.
+  inline void renumber(Batch<Dim>& b, int mw) const {
+    for (int e = 0; e < mw; ++e) {
+      b.i[e] = perm[b.i[e] - 1] + 1;
+      b.j[e] = perm[b.j[e] - 1] + 1;
+    }
+  }
 
   template <Isa I>
   inline void flush(Batch<Dim>& b) {
     const std::int64_t room = std::max<std::int64_t>(0, out.capacity - k);
     const int mw = static_cast<int>(std::min<std::int64_t>(b.m, room));
-    if constexpr (kUniform && kKernel) {
-      // Only once there is a pair: the legacy code computes the factors for each pair, and for
-      // no pair at all it raises none of the exceptions that, say, 15/(7 pi h h) with h*h = 0
-      // would.
-      if (!have_factors && mw > 0) {
-        uniform_factors = Kernel::factors(in.h0);
-        have_factors = true;
-      }
+    need_factors(mw);
+    // Counted before the renumbering: with perm, countiac is by new number.
+    if (countiac != nullptr) {
+      for (int e = 0; e < b.m; ++e) ++countiac[b.j[e] - 1];
     }
+    if (perm != nullptr) renumber(b, mw);
     // Nothing to write (the capacity is used up, or the caller passed no arrays because it only
     // counts): the arrays may be null, and memcpy does not take a null pointer even for 0 bytes.
     if (mw > 0 && stream) {
-      stream_copy_isa<I>(out.pair_i + k, b.i, mw);
+      if (out.pair_i != nullptr) stream_copy_isa<I>(out.pair_i + k, b.i, mw);
       stream_copy_isa<I>(out.pair_j + k, b.j, mw);
       if constexpr (kKernel) {
         alignas(64) double w[kBatchRoom], dwdx[Dim * kBatchRoom];
@@ -188,17 +209,15 @@ struct WriteSink {
         stream_copy_isa<I>(out.dwdx + k * Dim, dwdx, mw * Dim);
       }
     } else if (mw > 0) {
-      std::memcpy(out.pair_i + k, b.i, sizeof(int) * mw);
+      if (out.pair_i != nullptr) std::memcpy(out.pair_i + k, b.i, sizeof(int) * mw);
       std::memcpy(out.pair_j + k, b.j, sizeof(int) * mw);
       if constexpr (kKernel) evaluate<I>(b, mw, out.w + k, out.dwdx + k * Dim, false);
-    }
-    if (countiac != nullptr) {
-      for (int e = 0; e < b.m; ++e) ++countiac[b.j[e] - 1];
     }
     k += b.m;
   }
 
   inline void row(std::int64_t i, std::int64_t pairs) {
+    if (rows != nullptr) rows[i] = static_cast<std::int32_t>(pairs);
     if (countiac != nullptr) countiac[i] += static_cast<int>(pairs);
   }
 

@@ -109,13 +109,14 @@ std::int64_t pipeline_offset(Isa isa, const SearchInput& in, const Pipeline& p, 
   return offset;
 }
 
-// countiac += the counts of threads 1, 2, ... (thread u counted only from its first particle
-// on). A worksharing loop of the calling team.
-void sum_counts(int* countiac, const Pipeline& p) {
+// countiac += the counts of threads 1, 2, ... In index order thread u counted only from its
+// first particle on (every partner comes after the particle); in cell order (`everywhere`) it
+// may have counted any particle. A worksharing loop of the calling team.
+void sum_counts(int* countiac, const Pipeline& p, bool everywhere) {
 #pragma omp for schedule(static)
   for (std::int64_t i = 0; i < p.n; ++i) {
     int sum = countiac[i];
-    for (int u = 1; u < p.team && p.begins[u] <= i; ++u)
+    for (int u = 1; u < p.team && (everywhere || p.begins[u] <= i); ++u)
       sum += p.priv[static_cast<std::size_t>(u - 1) * p.n + i];
     countiac[i] = sum;
   }
@@ -127,7 +128,8 @@ void sum_counts(int* countiac, const Pipeline& p) {
 // countiac (thread 0 to countiac itself), summed at the end.
 template <int Dim, KernelType Kind, bool kUniform, bool kKernel>
 std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const SearchOutput& out,
-                              int* countiac, int threads, SearchScratch& scratch) {
+                              int* countiac, int threads, const std::int32_t* perm,
+                              std::int32_t* rows, SearchScratch& scratch) {
   using Writer = WriteSink<Dim, Kind, kUniform, kKernel>;
   const Isa isa = active_isa();
   const bool stream = n >= kStreamingStoresMin;
@@ -141,23 +143,28 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
     const std::int64_t begin = p.begins[t], stop = p.begins[t + 1];
     const std::int64_t offset = pipeline_offset<Dim, kUniform>(isa, in, p, t);
     int* counts = t == 0 ? countiac : p.priv + static_cast<std::size_t>(t - 1) * n;
-    if (t > 0) std::fill(counts + begin, counts + n, 0);
-    Writer sink(in, out, counts, offset, stream);
+    if (t > 0) std::fill(counts + (perm != nullptr ? 0 : begin), counts + n, 0);
+    Writer sink(in, out, counts, offset, stream, perm);
+    sink.rows = rows;
     scan_particles<Dim, kUniform>(isa, in, begin, stop, sink);
     sink.finish();
     p.filled[t] = sink.k;
 #pragma omp barrier
-    sum_counts(countiac, p);
+    sum_counts(countiac, p, perm != nullptr);
   }
   return p.filled[p.team - 1];
 }
 
 template <int Dim, KernelType Kind, bool kUniform, bool kKernel>
 std::int64_t search(const SearchInput& in, std::int64_t n, const SearchOutput& out, int* countiac,
-                    int threads, SearchScratch& scratch) {
+                    const SearchOptions& o, SearchScratch& scratch) {
+  const int threads = o.threads;
   if (threads > 1 && n >= kParallelSearchMin)
-    return pipelined_search<Dim, Kind, kUniform, kKernel>(in, n, out, countiac, threads, scratch);
-  WriteSink<Dim, Kind, kUniform, kKernel> sink(in, out, countiac, 0, n >= kStreamingStoresMin);
+    return pipelined_search<Dim, Kind, kUniform, kKernel>(in, n, out, countiac, threads, o.perm,
+                                                          o.rows, scratch);
+  WriteSink<Dim, Kind, kUniform, kKernel> sink(in, out, countiac, 0, n >= kStreamingStoresMin,
+                                               o.perm);
+  sink.rows = o.rows;
   scan_particles<Dim, kUniform>(active_isa(), in, 0, n, sink);
   sink.finish();
   return sink.k;
@@ -167,11 +174,11 @@ template <int Dim, KernelType Kind>
 std::int64_t search_kind(const SearchInput& in, std::int64_t n, const SearchOutput& out,
                          int* countiac, const SearchOptions& o, SearchScratch& scratch) {
   if (o.uniform) {
-    return o.pairs_only ? search<Dim, Kind, true, false>(in, n, out, countiac, o.threads, scratch)
-                        : search<Dim, Kind, true, true>(in, n, out, countiac, o.threads, scratch);
+    return o.pairs_only ? search<Dim, Kind, true, false>(in, n, out, countiac, o, scratch)
+                        : search<Dim, Kind, true, true>(in, n, out, countiac, o, scratch);
   }
-  return o.pairs_only ? search<Dim, Kind, false, false>(in, n, out, countiac, o.threads, scratch)
-                      : search<Dim, Kind, false, true>(in, n, out, countiac, o.threads, scratch);
+  return o.pairs_only ? search<Dim, Kind, false, false>(in, n, out, countiac, o, scratch)
+                      : search<Dim, Kind, false, true>(in, n, out, countiac, o, scratch);
 }
 
 }  // namespace

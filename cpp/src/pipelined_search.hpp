@@ -30,6 +30,11 @@ struct SearchOptions {
   bool uniform = false;     // one h for all pairs (the threshold of in.filter applies)
   bool pairs_only = false;  // no w and dwdx
   int threads = 1;          // the most threads to use
+  // A cell-ordered grid (GridStorage::perm): perm maps the grid's numbers to the caller's
+  // indices, and countiac is counted by the grid's numbers. The particles are searched in cell
+  // order (any order), or in the caller's order through in.rank (canonical order).
+  const std::int32_t* perm = nullptr;
+  std::int32_t* rows = nullptr;  // when set: rows[i] = the number of pairs of particle i
 };
 
 /**
@@ -37,6 +42,10 @@ struct SearchOptions {
  * from the start of `out`, never past its capacity; adds each particle's pairs to countiac (n
  * entries, zero on entry). The pairs, their order and every written value are the same for
  * every thread count. Returns the number of pairs, also when it exceeds the capacity.
+ *
+ * With options.perm (a cell-ordered grid) countiac is counted by the grid's numbers; the pairs
+ * are in canonical order with in.rank, otherwise in cell order (then the order depends on the
+ * thread count).
  *
  * May throw std::bad_alloc (the scratch space grows).
  */

@@ -2,9 +2,12 @@
 // This executable replaces the global operator new to count the calls.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <numeric>
+#include <random>
 #include <vector>
 
 #include "support/pair_list.hpp"
@@ -22,6 +25,19 @@ void* operator new[](std::size_t size) {
   g_news.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
+}
+// The finder's large buffers are aligned (to cache lines, or to huge pages).
+void* operator new(std::size_t size, std::align_val_t align) {
+  g_news.fetch_add(1, std::memory_order_relaxed);
+  const std::size_t a = static_cast<std::size_t>(align);
+  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
 }
 void operator delete(void* p) noexcept {
   std::free(p);
@@ -72,6 +88,32 @@ TEST(Allocation, RepeatedFindsAllocateNothing) {
       EXPECT_EQ(news_during_finds(finder, s, 1, 3), 0) << "dim " << dim << ", threads " << threads;
       bgrid_test::vary_h(s, 0.9, 1.1, 3);
       EXPECT_EQ(news_during_finds(finder, s, 3, 3), 0) << "variable h, dim " << dim;
+    }
+  }
+}
+
+// The same particles numbered at random: the finder then searches in cell order, and for the
+// canonical order gathers the pairs from its own cell-ordered list.
+TEST(Allocation, RepeatedFindsInRandomIndexOrderAllocateNothing) {
+  for (int dim = 1; dim <= 3; ++dim) {
+    for (int threads : {1, 2}) {
+      const int per_axis = dim == 1 ? 52000 : (dim == 2 ? 230 : 38);
+      bgrid_test::PointSet s = bgrid_test::lattice(dim, per_axis, 1.0, 1.1);
+      std::vector<int> order(s.n);
+      std::iota(order.begin(), order.end(), 0);
+      std::shuffle(order.begin(), order.end(), std::mt19937(7 + dim));
+      std::vector<double> x(s.x.size());
+      for (int k = 0; k < s.n; ++k)
+        for (int d = 0; d < dim; ++d) x[k * dim + d] = s.x[order[k] * dim + d];
+      s.x = x;
+      for (const auto order_mode :
+           {bgrid::PairFinder::Order::kCanonical, bgrid::PairFinder::Order::kAny}) {
+        bgrid::PairFinder finder;
+        finder.set_threads(threads);
+        finder.set_order(order_mode);
+        EXPECT_EQ(news_during_finds(finder, s, 1, 3), 0)
+            << "dim " << dim << ", threads " << threads;
+      }
     }
   }
 }
