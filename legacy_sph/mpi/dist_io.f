@@ -162,13 +162,35 @@ c-----------------------------------------------------------------------
      &     dvxa(dim,maxn)
       integer ita(maxn)
       common /sphall/ xa, vxa, ma, rhoa, pa, ua, ca, ha, dvxa, ita
+      integer nw, i, d
+      parameter (nw = 2*dim + 4)
+      double precision buf(nw, maxn), bufa(nw, maxn)
+      save buf, bufa
 
-      call dist_gather_double(dim, x, xa)
-      call dist_gather_double(dim, vx, vxa)
-      call dist_gather_double(1, mass, ma)
-      call dist_gather_double(1, rho, rhoa)
-      call dist_gather_double(1, p, pa)
-      call dist_gather_double(1, u, ua)
+c     One gather of the six fields packed per particle, not six.
+      do i = 1, dist_nl
+        do d = 1, dim
+          buf(d, i) = x(d, i)
+          buf(dim+d, i) = vx(d, i)
+        enddo
+        buf(2*dim+1, i) = mass(i)
+        buf(2*dim+2, i) = rho(i)
+        buf(2*dim+3, i) = p(i)
+        buf(2*dim+4, i) = u(i)
+      enddo
+      call dist_gather_double(nw, buf, bufa)
+      if (dist_rank.eq.0) then
+        do i = 1, dist_nreal + dist_nvirt
+          do d = 1, dim
+            xa(d, i) = bufa(d, i)
+            vxa(d, i) = bufa(dim+d, i)
+          enddo
+          ma(i) = bufa(2*dim+1, i)
+          rhoa(i) = bufa(2*dim+2, i)
+          pa(i) = bufa(2*dim+3, i)
+          ua(i) = bufa(2*dim+4, i)
+        enddo
+      endif
       if (dist_rank.eq.0) then
         call step_done(itimestep, time, dist_nreal, xa, vxa, ma, rhoa,
      &       pa, ua)
@@ -222,4 +244,38 @@ c-----------------------------------------------------------------------
       if (dist_rank.eq.0) then
         call output(xa, vxa, ma, rhoa, pa, ua, ca, ita, ha, dist_nreal)
       endif
+      end
+
+c-----------------------------------------------------------------------
+      subroutine dist_ghosts_state(mass, vx, u, rho)
+c-----------------------------------------------------------------------
+c     The ghosts' mass, velocity, internal energy and density from
+c     their owners, in one exchange of the four packed per particle.
+c-----------------------------------------------------------------------
+      implicit none
+      include 'param.inc'
+      include 'dist.inc'
+      double precision mass(maxn), vx(dim,maxn), u(maxn), rho(maxn)
+      integer nw, i, d
+      parameter (nw = dim + 3)
+      double precision buf(nw, maxn)
+      save buf
+
+      do i = 1, dist_nl
+        buf(1, i) = mass(i)
+        do d = 1, dim
+          buf(1+d, i) = vx(d, i)
+        enddo
+        buf(dim+2, i) = u(i)
+        buf(dim+3, i) = rho(i)
+      enddo
+      call dist_ghosts_double(nw, buf)
+      do i = dist_nl + 1, dist_nl + dist_ng
+        mass(i) = buf(1, i)
+        do d = 1, dim
+          vx(d, i) = buf(1+d, i)
+        enddo
+        u(i) = buf(dim+2, i)
+        rho(i) = buf(dim+3, i)
+      enddo
       end

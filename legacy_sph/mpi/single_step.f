@@ -71,10 +71,7 @@ c     Ghosts, the pairs and the kernel values:
       nl = dist_nl
       nall = dist_nl + dist_ng
       call dist_find(x, hsml, niac, pair_i, pair_j, w, dwdx, ns)
-      call dist_ghosts_double(1, mass)
-      call dist_ghosts_double(dim, vx)
-      call dist_ghosts_double(1, u)
-      call dist_ghosts_double(1, rho)
+      call dist_ghosts_state(mass, vx, u, rho)
       call dist_ghosts_int(1, itype)
 
 c     Density approximation or change rate:
