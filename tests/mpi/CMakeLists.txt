@@ -62,11 +62,12 @@ endif()
 # output file byte for byte: mpi.<scene>_np<P> for the book runs (the tube's 40 steps, the
 # cavity's 500) and mpi.<scene>_scaled_np<P> for the 10,000-particle tube (100 steps) and the
 # 200 x 200 cavity (20 steps), with numbered copies of every save and, for the cavity, the VTK
-# files, on P = 1..4 ranks, and mpi.far_tube_np3, mpi.coincident_cavity_np2 for two hard cases. A fixture runs the one-process programs once, with direct_find and
-# with the drop-in, which must agree (the scaled cavity with the drop-in only: direct_find's
-# O(N^2) search of 41,600 particles would take minutes). The partition interval differs between
-# the tests (1, 3, 5, 7, the default 10), since the files must not depend on it; a partition at
-# every step, the dearest, runs on the tubes.
+# files, on P = 1..4 ranks, and mpi.far_tube_np3, mpi.coincident_cavity_np2 for two hard cases.
+# A fixture runs the one-process programs once, with direct_find and with the drop-in, which
+# must agree (the scaled cavity with the drop-in only: direct_find's O(N^2) search of 41,600
+# particles would take minutes). The partition interval differs between the tests (1, 3, 5, 7,
+# the default 10), since the files must not depend on it; a partition at every step, the
+# dearest, runs on the tubes.
 if(TARGET shock_tube_mpi AND TARGET shear_cavity_mpi)
   set(sph_dir ${CMAKE_CURRENT_BINARY_DIR}/sph)
   file(WRITE ${sph_dir}/tube_scaled.nml
