@@ -144,13 +144,14 @@ module bgrid_mpi
       integer(c_int), intent(out) :: n_new
       integer(c_int) :: status
     end function c_partition
-    ! in and out are the same array (in place), so both are passed as one buffer.
+    ! The module migrates in place: in and out are the same array, which the C function reads
+    ! whole before it writes (bgrid_mpi.h allows it), so both are inout here.
     function c_migrate_double(finder, ncomp, in, max_out, out) &
         bind(c, name='bgrid_mpi_migrate_double') result(status)
       import :: c_int, c_double, c_ptr
       type(c_ptr), value :: finder
       integer(c_int), value :: ncomp, max_out
-      real(c_double) :: in(*), out(*)
+      real(c_double), intent(inout) :: in(*), out(*)
       integer(c_int) :: status
     end function c_migrate_double
     function c_migrate_int(finder, ncomp, in, max_out, out) &
@@ -158,7 +159,7 @@ module bgrid_mpi
       import :: c_int, c_ptr
       type(c_ptr), value :: finder
       integer(c_int), value :: ncomp, max_out
-      integer(c_int) :: in(*), out(*)
+      integer(c_int), intent(inout) :: in(*), out(*)
       integer(c_int) :: status
     end function c_migrate_int
     function c_halo(finder, dim, n, maxn, x, gid, nh, h, skf, nghost) &

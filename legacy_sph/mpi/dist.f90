@@ -3,6 +3,11 @@
 ! The finder lives in module sph_dist_finder; every call here is collective unless it says
 ! otherwise, and a failure of bgrid_mpi stops every rank with its message (the library agrees on
 ! errors, so no rank waits for another).
+!
+! Free form, unlike the rest of legacy_sph: this file is where the Fortran 2008 bindings of MPI
+! (mpi_f08, whose communicator is a derived type) and the finder of module bgrid_mpi (a type
+! with type-bound procedures) are used, and it keeps them out of the fixed-form routines, which
+! stay Fortran 77 apart from their calls to these subroutines.
 module sph_dist_finder
   use bgrid_mpi, only: bgrid_mpi_finder
   implicit none
