@@ -37,7 +37,8 @@ set_tests_properties(mpi.install_consumer PROPERTIES
   ENVIRONMENT "${bgrid_mpi_test_environment}")
 
 # Module bgrid_mpi (fortran/mpi/) on P = 1..4 ranks against the serial module bgrid on the whole
-# set (mpi.fortran_pairs), and its errors, agreed on every rank (mpi.fortran_errors).
+# set (mpi.fortran_pairs), and its errors, agreed on every rank (mpi.fortran_errors); the
+# installed module used by a Fortran program built with CMake (mpi.install_fortran_consumer).
 if(TARGET bgrid_fortran_mpi)
   add_executable(bgrid_mpi_fortran_test fortran_test.f90)
   target_link_libraries(bgrid_mpi_fortran_test PRIVATE bgrid_fortran_mpi MPI::MPI_Fortran
@@ -56,6 +57,16 @@ if(TARGET bgrid_fortran_mpi)
         ENVIRONMENT "${bgrid_mpi_test_environment}")
     endforeach()
   endforeach()
+  # The installed module from outside, in Fortran: CMake's bgrid::fortran_mpi.
+  add_test(NAME mpi.install_fortran_consumer
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_fortran_consumer
+            -DFC=${CMAKE_Fortran_COMPILER} -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/install_fortran_consumer.cmake)
+  set_tests_properties(mpi.install_fortran_consumer PROPERTIES
+    TIMEOUT 300
+    RESOURCE_LOCK install
+    ENVIRONMENT "${bgrid_mpi_test_environment}")
 endif()
 
 # The book's program over MPI ranks (legacy_sph/mpi/) against the one-process programs, every
