@@ -184,6 +184,13 @@ if(TARGET shock_tube_mpi AND TARGET shear_cavity_mpi)
     FIXTURES_REQUIRED mpi_shear_cavity_guard
     ENVIRONMENT "${bgrid_mpi_test_environment}")
 
+  # legacy_sph/mpi/ replaces the book's main program, time integration and step: every routine
+  # the book's call is called there too, or replaced on purpose (a hook added later to the book's
+  # step would otherwise be silently missing over MPI).
+  add_test(NAME mpi.driver_follows_book
+    COMMAND ${CMAKE_COMMAND} -DLEGACY_DIR=${PROJECT_SOURCE_DIR}/legacy_sph
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/driver_calls.cmake)
+
   # A bad partition interval stops every rank with one line (and no rank waits).
   add_test(NAME mpi.shock_tube_bad_interval_np2
     COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
