@@ -50,6 +50,7 @@ c     Boundary particle force and penalty anti-penetration force.
       rr0 = 1.25e-5
       call wall_r0(rr0)
       dd = 1.e-2
+      call wall_strength(dd)
       p1 = 12
       p2 = 4
 

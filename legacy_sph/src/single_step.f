@@ -88,6 +88,7 @@ c       The original called tree_search here, which it never shipped.
 c     Density approximation or change rate:
 
       call part_to(t_density)
+      call wall_slip(ntotal, nvirt, x, vx, niac, pair_i, pair_j, w)
       if (summation_density) then
         call sum_density(ntotal+nvirt, hsml, mass, niac, pair_i,
      &       pair_j, w, itype, rho)
@@ -148,6 +149,9 @@ c     Average velocity (XSPH) of each particle, for the drift:
         call av_vel(ntotal, mass, niac, pair_i, pair_j, w, vx, rho, av)
       endif
       call part_end
+      if (probe_speed.gt.0.d0) call probe_forces(itimestep, dt, ntotal,
+     &     nvirt, mass, x, vx, rho, p, niac, pair_i, pair_j, dwdx,
+     &     indvxdt, exdvxdt, ardvxdt, av)
 
 c     Convert the rates to the velocity and energy equations:
 

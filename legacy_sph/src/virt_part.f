@@ -117,6 +117,8 @@ c       Monaghan type virtual particle on the right side
           itype(ntotal + i) = -2
           hsml(ntotal + i) = dx
         enddo
+        call virt_rows(ntotal, nvirt, hsml, mass, x, vx, rho, u, p,
+     &       itype)
 
       endif
 

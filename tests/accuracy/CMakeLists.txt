@@ -48,6 +48,18 @@ legacy_sph_bgrid_program(accuracy_cavity_bgrid SCENE shear_cavity NNPS 1)
 # speed are namelist settings (dt, sound_scale) of accuracy_cavity_bgrid.
 legacy_sph_bgrid_program(accuracy_cavity_bgrid_no_xsph SCENE cavity_no_xsph NNPS 1)
 legacy_sph_bgrid_program(accuracy_cavity_bgrid_art_visc SCENE cavity_art_visc NNPS 1)
+# The wall variants: two and three rows of virtual particles, three rows with no-slip (mirrored)
+# velocities, the wall force's D scaled with the spacing; and the book cavity with the force
+# probe on (probe.dat: the parts of the velocity change of every particle faster than 1.2 U).
+foreach(v rows2 rows3 rows3_mirror wall_d)
+  legacy_sph_bgrid_program(accuracy_cavity_bgrid_${v} SCENE cavity_${v} NNPS 1)
+endforeach()
+legacy_sph_bgrid_program(accuracy_cavity_bgrid_probe SCENE shear_cavity NNPS 1
+  PARAMS probe_speed=1.2d0)
+# The cavity that converges (study/cavity_converging.sh), with each of the three searches.
+legacy_sph_add_program(accuracy_cavity_conv_direct SCENE shear_cavity_converging NNPS 1)
+legacy_sph_add_program(accuracy_cavity_conv_linklist SCENE shear_cavity_converging NNPS 2)
+legacy_sph_bgrid_program(accuracy_cavity_conv_bgrid SCENE shear_cavity_converging NNPS 1)
 add_executable(accuracy_check_run tools/check_run_main.cpp)
 target_link_libraries(accuracy_check_run PRIVATE accuracy_core bgrid_warnings)
 
@@ -262,3 +274,32 @@ accuracy_run(hard.h_factor_cavity shear_cavity_bgrid "steps = 5, h_factor = 2.0"
   EXPECT "h_factor is a key of the shock tube")
 accuracy_run(hard.h_factor_hard_case hard_strong_shock_bgrid "steps = 5, h_factor = 8.0"
   EXPECT "h_factor applies to the book tube")
+
+# The cavity that converges (scene shear_cavity_converging: XSPH off, three rows of virtual
+# particles with no-slip velocities; study/cavity_converging.sh) at 20 x 20 and 30 x 30 to
+# t = 0.5 s with the study's dt and saves (11 saves from t = 0.3 s), both guards on: finite, in
+# the box, no particle faster than the lid at the saves; its centreline L1 against the reference
+# flow within bounds about 15 % above the measured 7.23e-2 (20) and 5.42e-2 (30); and falling
+# from 20 to 30 (measured ratio 0.75; the bound 0.92 fails a scheme that does not refine, as the
+# book's, whose L1 goes from 6.15e-2 to 5.93e-2, a ratio of 0.96). About 5 and 10 s.
+set(cavity_l1_sh sh ${CMAKE_CURRENT_SOURCE_DIR}/hard/cavity_l1.sh
+  $<TARGET_FILE:accuracy_cavity_error> ${CMAKE_CURRENT_SOURCE_DIR}/results/cavity_reference.dat)
+accuracy_run(hard.cavity_converging_20 accuracy_cavity_conv_bgrid
+  "n = 20, refine = .true., dt = 0.00020000000000000001, steps = 2500, print_step = 1000000, save_step = 100, series = .true., series_from = 1500, guard = 0.01, speed_guard = 10.0"
+  TIMEOUT 120)
+accuracy_run(hard.cavity_converging_30 accuracy_cavity_conv_bgrid
+  "n = 30, refine = .true., dt = 8.8888888888888893e-05, steps = 5625, print_step = 1000000, save_step = 225, series = .true., series_from = 3375, guard = 0.01, speed_guard = 10.0"
+  TIMEOUT 180)
+foreach(n 20 30)
+  accuracy_check(hard.cavity_converging_${n}.stable hard.cavity_converging_${n}
+    ${check} --all-saves --energy-drift 1e-2 --max-speed 1e-3 --box 0 1e-3 --box-y 0 1e-3
+    ${hard_work}/hard.cavity_converging_${n})
+endforeach()
+accuracy_check(accuracy.cavity_converging_l1_20 hard.cavity_converging_20
+  ${cavity_l1_sh} max 8.3e-2 ${hard_work}/hard.cavity_converging_20)
+accuracy_check(accuracy.cavity_converging_l1_30 hard.cavity_converging_30
+  ${cavity_l1_sh} max 6.2e-2 ${hard_work}/hard.cavity_converging_30)
+accuracy_check(accuracy.cavity_converging_l1_falls
+  "hard.cavity_converging_20;hard.cavity_converging_30"
+  ${cavity_l1_sh} falls 0.92 ${hard_work}/hard.cavity_converging_20
+  ${hard_work}/hard.cavity_converging_30)

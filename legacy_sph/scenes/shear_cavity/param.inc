@@ -125,6 +125,27 @@
 !   4 : the book's, with some particles far outside the domain
       integer scene_case
       parameter (scene_case = 0)
+! Wall treatment of the cavity (our additions, for the accuracy study's
+! search for what keeps the cavity from converging; the defaults are
+! the book's walls; see legacy_sph/README.md):
+! wall_rows : rows of virtual particles per wall; 1 is the book's row
+!   on the wall, each further row a copy of it moved dx/2 further out
+      integer wall_rows
+      parameter (wall_rows = 1)
+! wall_mirror : .true. gives each virtual particle beyond the wall the
+!   tangential velocity of the fluid's profile extrapolated linearly
+!   through the wall velocity (no-slip); .false. the wall's velocity
+      logical wall_mirror
+      parameter (wall_mirror = .false.)
+! wall_d_scaled : .true. scales the wall force's strength D with the
+!   spacing (D = 1e-2 at the book's 2.5e-5), as r0 is; .false. keeps D
+      logical wall_d_scaled
+      parameter (wall_d_scaled = .false.)
+! probe_speed : a diagnostic, off at 0: every real particle faster than
+!   probe_speed times the reference speed of the speed guard has the
+!   parts of its velocity change written to probe.dat at every step
+      double precision probe_speed
+      parameter (probe_speed = 0.d0)
 ! Scene switches: exactly one of them is .true.
       logical shocktube
       parameter (shocktube = .false.)

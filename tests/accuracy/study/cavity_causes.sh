@@ -17,6 +17,10 @@
 #   art_visc   Monaghan's artificial viscosity on (scene cavity_art_visc)
 #   dt_half    the time step halved (namelist dt, twice the steps)
 #   sound2     the sound speed doubled (namelist sound_scale = 2)
+#   rows2      two rows of virtual (wall) particles (scene cavity_rows2)
+#   rows3      three rows (scene cavity_rows3)
+#   mirror3    three rows with no-slip (mirrored) velocities (scene cavity_rows3_mirror)
+#   wall_d     the wall force's strength D scaled with the spacing (scene cavity_wall_d)
 #
 # Appends one line per run to RESULTS/cavity_causes.dat (written anew when CAUSES_NEW=1): variant,
 # n, steps, wall time, the centreline L1 of u, v and both, Linf, the largest speed over the saves in
@@ -36,11 +40,12 @@ bin=$build/tests/accuracy
 work=${CAUSES_WORK:-$(mktemp -d)}
 mkdir -p "$work"
 CAUSES_NS=${CAUSES_NS:-40 80}
-CAUSES_VARIANTS=${CAUSES_VARIANTS:-book no_xsph art_visc dt_half sound2}
+CAUSES_VARIANTS=${CAUSES_VARIANTS:-book no_xsph art_visc dt_half sound2 rows2 rows3 mirror3 wall_d}
 table=$results/cavity_causes.dat
 
 for p in accuracy_cavity_bgrid accuracy_cavity_bgrid_no_xsph accuracy_cavity_bgrid_art_visc \
-  accuracy_cavity_error accuracy_cavity_reference; do
+  accuracy_cavity_bgrid_rows2 accuracy_cavity_bgrid_rows3 accuracy_cavity_bgrid_rows3_mirror \
+  accuracy_cavity_bgrid_wall_d accuracy_cavity_error accuracy_cavity_reference; do
   if [ ! -x "$bin/$p" ]; then
     echo "$0: $bin/$p is missing (build the project first)" >&2
     exit 1
@@ -72,6 +77,10 @@ for n in $CAUSES_NS; do
       art_visc) program=accuracy_cavity_bgrid_art_visc ;;
       dt_half) dt=$(awk -v d="$dt" 'BEGIN { printf "%.17g", d / 2 }') ;;
       sound2) extra=", sound_scale = 2.0" ;;
+      rows2) program=accuracy_cavity_bgrid_rows2 ;;
+      rows3) program=accuracy_cavity_bgrid_rows3 ;;
+      mirror3) program=accuracy_cavity_bgrid_rows3_mirror ;;
+      wall_d) program=accuracy_cavity_bgrid_wall_d ;;
       *) echo "$0: unknown variant $v" >&2; exit 2 ;;
     esac
     steps=$(awk -v dt="$dt" 'BEGIN { printf "%d", 0.5 / dt + 0.5 }')
