@@ -83,7 +83,7 @@ c-----------------------------------------------------------------------
      &     rho(maxn), p(maxn), u(maxn)
       double precision e0, vref
       common /sphgrd/ e0, vref
-      integer i, d
+      integer i, d, nwall
       double precision e, grow, guard_energy, guard_vmax
       logical bad
       character*300 msg
@@ -117,7 +117,13 @@ c-----------------------------------------------------------------------
       endif
 
       if (run_sguard.gt.0.d0) then
-        vref = max(vref, guard_vmax(ntotal+1, ntotal+run_nvirt, vx))
+c       With wall_mirror the rows behind the book's 8n wall particles
+c       move with the fluid's extrapolated profile, so a blow-up would
+c       raise the reference speed with itself: the walls' own speeds
+c       are those of the book's row (virt_part makes it first).
+        nwall = run_nvirt
+        if (wall_mirror) nwall = min(run_nvirt, 8*run_n)
+        vref = max(vref, guard_vmax(ntotal+1, ntotal+nwall, vx))
         if (.not.(vref.gt.0.d0)) then
           call run_fail('speed guard: no reference speed (every '//
      &      'initial and wall speed is 0); run without speed_guard')

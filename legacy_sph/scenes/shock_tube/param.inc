@@ -128,7 +128,8 @@
 ! search for what keeps the cavity from converging; the defaults are
 ! the book's walls; see legacy_sph/README.md):
 ! wall_rows : rows of virtual particles per wall; 1 is the book's row
-!   on the wall, each further row a copy of it moved dx/2 further out
+!   on the wall, each further row dx/2 further out at the book's
+!   spacing dx/2, with the mass rho*(dx/2)**2 of its area
       integer wall_rows
       parameter (wall_rows = 1)
 ! wall_mirror : .true. gives each virtual particle beyond the wall the
