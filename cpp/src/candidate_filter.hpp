@@ -1,4 +1,5 @@
-// The candidate test of the hot loop, in a portable form and with AVX2 and AVX-512 intrinsics.
+// The candidate test of the hot loop, in a portable form and with AVX2 intrinsics (which the
+// AVX-512 search uses too).
 //
 // Each variant takes candidates outer[p, stop) of particle i, decides the legacy test exactly
 // (r2 summed in the legacy order, compared with the exact threshold, or sqrt(r2) < scale*hbar for
@@ -218,63 +219,6 @@ BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i,
   b.m = m;
 }
 
-/// Eight candidates at a time: gathers, the test into a mask, and a compress.
-template <int Dim, bool kUniform, bool kStore = true>
-BGRID_TARGET_AVX512 inline void filter_avx512(const FilterInput& in, std::int32_t i,
-                                              const double* xi, double hi, std::int64_t p,
-                                              std::int64_t stop, Batch<Dim>& b) {
-  __m512d vxi[Dim];
-  for (int d = 0; d < Dim; ++d) vxi[d] = _mm512_set1_pd(xi[d]);
-  const __m512d threshold = _mm512_set1_pd(in.threshold);
-  const __m512d vhi = _mm512_set1_pd(hi), half = _mm512_set1_pd(0.5);
-  const __m512d scale = _mm512_set1_pd(in.scale);
-  const __m256i vi = _mm256_set1_epi32(i + 1), one = _mm256_set1_epi32(1);
-  // The masked forms with a defined source: the plain ones leave GCC 12 warning about the
-  // undefined source register in its own headers.
-  const __mmask8 all = 0xFF;
-  const __m512d zero = _mm512_setzero_pd();
-  int m = b.m;
-  // Full vectors, then one masked vector for the last 1..7 candidates (masked loads and gathers
-  // do not touch the lanes that are off; those take x_i, so that they compute dx = 0: x_i - 0
-  // could overflow when squared, and under -ffpe-trap every lane's exceptions count).
-  for (; p < stop; p += 8) {
-    const std::int64_t left = stop - p;
-    const __mmask8 live = left >= 8 ? all : static_cast<__mmask8>((1u << left) - 1u);
-    const __m256i j = _mm256_maskz_loadu_epi32(live, in.outer + p);
-    __m512i idx = _mm512_maskz_cvtepi32_epi64(all, j);
-    if constexpr (Dim == 2) idx = _mm512_add_epi64(idx, idx);
-    if constexpr (Dim == 3) idx = _mm512_add_epi64(idx, _mm512_add_epi64(idx, idx));
-    __m512d d[Dim];
-    for (int a = 0; a < Dim; ++a)
-      d[a] = _mm512_sub_pd(vxi[a], _mm512_mask_i64gather_pd(vxi[a], live, idx, in.x + a, 8));
-    __m512d r2 = _mm512_mul_pd(d[0], d[0]);
-    for (int a = 1; a < Dim; ++a) r2 = _mm512_add_pd(r2, _mm512_mul_pd(d[a], d[a]));
-    __mmask8 ok;
-    __m512d hbar = zero;
-    if constexpr (kUniform) {
-      ok = _mm512_mask_cmp_pd_mask(live, r2, threshold, _CMP_LT_OQ);
-    } else {
-      const __m512d hj = _mm512_mask_i32gather_pd(zero, live, j, in.h, 8);
-      hbar = _mm512_mul_pd(_mm512_add_pd(vhi, hj), half);
-      ok = _mm512_mask_cmp_pd_mask(live, _mm512_maskz_sqrt_pd(all, r2), _mm512_mul_pd(scale, hbar),
-                                   _CMP_LT_OQ);
-    }
-    if constexpr (kStore) {
-      // Compress into a register and store the whole vector: a compressing store to memory is
-      // much slower on Intel cores.
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.j + m),
-                          _mm256_maskz_compress_epi32(ok, _mm256_add_epi32(j, one)));
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.i + m), vi);
-      for (int a = 0; a < Dim; ++a)
-        _mm512_storeu_pd(b.dx[a] + m, _mm512_maskz_compress_pd(ok, d[a]));
-      _mm512_storeu_pd(b.r2 + m, _mm512_maskz_compress_pd(ok, r2));
-      if constexpr (!kUniform) _mm512_storeu_pd(b.hbar + m, _mm512_maskz_compress_pd(ok, hbar));
-    }
-    m += __builtin_popcount(static_cast<unsigned>(ok));
-  }
-  b.m = m;
-}
-
 #endif  // BGRID_X86_SIMD
 
 /// The filter of instruction set I (kStore false: count only).
@@ -282,9 +226,11 @@ template <Isa I, int Dim, bool kUniform, bool kStore = true>
 inline void filter_candidates(const FilterInput& in, std::int32_t i, const double* xi, double hi,
                               std::int64_t p, std::int64_t stop, Batch<Dim>& b) {
 #if BGRID_X86_SIMD
-  if constexpr (I == Isa::kAvx512) {
-    filter_avx512<Dim, kUniform, kStore>(in, i, xi, hi, p, stop, b);
-  } else if constexpr (I == Isa::kAvx2) {
+  if constexpr (I == Isa::kAvx512 || I == Isa::kAvx2) {
+    // The AVX-512 search tests its candidates four at a time, like the AVX2 one, and evaluates
+    // the kernels of the accepted ones eight at a time. An 8-lane filter with gathers, or with
+    // eight 16-byte loads split by a permutation, was slower here (the 1000^2 lattice on one
+    // thread, CPU time: 4 lanes 61-79 ms, gathers 72-85 ms, loads 121-127 ms).
     filter_avx2<Dim, kUniform, kStore>(in, i, xi, hi, p, stop, b);
   } else {
     filter_generic<Dim, kUniform, kStore>(in, i, xi, hi, p, stop, b);

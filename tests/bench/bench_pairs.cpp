@@ -94,7 +94,8 @@ void progress(const char* format, Args... args) {
 struct Options {
   bool quick = false;
   std::vector<std::string> sets;  // empty: all of this dimension
-  std::string methods = "bgrid,sweep,direct_find,link_list,nanoflann,cell_any,cell_canonical";
+  std::string methods =
+      "bgrid,bgrid_any,sweep,direct_find,link_list,nanoflann,cell_any,cell_canonical";
   std::string pairs_file, sweep_file;
   double limit = 60.0;          // direct_find and link_list: time a call only if predicted below
   double prefix_target = 10.0;  // else time a prefix predicted to take about this long
@@ -236,9 +237,10 @@ Timing measure(Call&& call, double budget, int max_reps) {
 // bgrid through its C API (what the Fortran drop-in calls).
 class Bgrid {
  public:
-  explicit Bgrid(int threads) {
+  explicit Bgrid(int threads, int order = BGRID_ORDER_CANONICAL) {
     if (bgrid_create(&finder_) != BGRID_OK) fail("bgrid_create failed");
     check(bgrid_set_threads(finder_, threads), "bgrid_set_threads");
+    check(bgrid_set_order(finder_, order), "bgrid_set_order");
   }
   ~Bgrid() { bgrid_destroy(finder_); }
   Bgrid(const Bgrid&) = delete;
@@ -519,7 +521,15 @@ class SetBench {
     progress("%s: %d particles, %s h", s_.name.c_str(), s_.n,
              s_.uniform_h() ? "uniform" : "per-particle");
     reference();
-    if (o_.wants("bgrid")) bgrid_two_threads();
+    // Any order first, so that the canonical rows can give the ratio of the two.
+    if (o_.wants("bgrid_any")) bgrid_any_order();
+    if (o_.wants("bgrid")) {
+      if (bgrid_any_time_[0] > 0) {
+        auto_row_.canon_any = ref_time_ / bgrid_any_time_[0];
+      }
+      print_pairs_row(pairs_out_, s_, pairs_, auto_row_);
+      bgrid_two_threads();
+    }
     if (o_.wants("sweep")) sweep();
     if (o_.wants("direct_find")) legacy("direct_find");
     if (o_.wants("link_list")) {
@@ -558,7 +568,32 @@ class SetBench {
     auto_row_ = r;
     progress("%s: bgrid, 1 thread, divisions %s: %.4g s, %lld pairs", s_.name.c_str(),
              r.divisions.c_str(), t.median, static_cast<long long>(pairs_));
-    if (o_.wants("bgrid")) print_pairs_row(pairs_out_, s_, pairs_, r);
+  }
+
+  // bgrid in any order (bgrid_set_order) on 1 and 2 threads, checked like link_list: the same
+  // sorted pair set, the same bits per pair and the same countiac.
+  void bgrid_any_order() {
+    for (int threads = 1; threads <= 2; ++threads) {
+      Bgrid finder(threads, BGRID_ORDER_ANY);
+      const Timing t = measure([&] { finder.find(s_, s_.n, other_); }, o_.budget, o_.max_reps);
+      verify_set(s_.name + ": bgrid_any on " + std::to_string(threads) + " thread(s)", ref_, other_,
+                 s_.n);
+      PairsRow r;
+      r.method = "bgrid_any";
+      r.threads = threads;
+      r.divisions = finder.divisions_used();
+      r.time = t.median;
+      r.min = t.min;
+      r.reps = t.reps;
+      r.candidates = finder.candidates();
+      r.bytes = finder.memory_bytes();
+      r.verified = "set";
+      bgrid_any_time_[threads - 1] = t.median;
+      if (threads == 2) r.speedup = bgrid_any_time_[0] / t.median;
+      progress("%s: bgrid_any, %d thread%s: %.4g s", s_.name.c_str(), threads,
+               threads > 1 ? "s" : "", t.median);
+      print_pairs_row(pairs_out_, s_, pairs_, r);
+    }
   }
 
   void bgrid_two_threads() {
@@ -576,6 +611,7 @@ class SetBench {
     r.bytes = finder.memory_bytes();
     r.speedup = ref_time_ / t.median;
     r.verified = "exact";
+    if (bgrid_any_time_[1] > 0) r.canon_any = t.median / bgrid_any_time_[1];
     progress("%s: bgrid, 2 threads: %.4g s (speed-up %.2f)", s_.name.c_str(), t.median, r.speedup);
     print_pairs_row(pairs_out_, s_, pairs_, r);
   }
@@ -839,6 +875,7 @@ class SetBench {
   double ref_time_ = 0.0;
   PairsRow auto_row_;
   double cell_any_time_[2] = {0.0, 0.0}, cell_canonical_time_[2] = {0.0, 0.0};
+  double bgrid_any_time_[2] = {0.0, 0.0};
 };
 
 // The compile options without the warning options (-W...), which do not change the code.
@@ -869,7 +906,8 @@ void print_flags(std::FILE* out, const Options& o) {
                bgrid_version_string(),
                code_flags(BENCH_BASE_FLAGS_CXX, BENCH_BGRID_OPTIONS_CXX).c_str());
   std::fprintf(out,
-               "# methods: bgrid (C API, 1 and 2 threads); direct_find, link_list "
+               "# methods: bgrid (C API, 1 and 2 threads), bgrid_any (the same in any order); "
+               "direct_find, link_list "
                "(legacy_sph/src, 1 thread); nanoflann %d.%d.%d radius search (1 thread); "
                "cell_any, cell_canonical: the expert cell list (tests/bench/cell_list.hpp, "
                "%s loops, 1 and 2 threads)\n",
@@ -885,15 +923,16 @@ void print_flags(std::FILE* out, const Options& o) {
 }
 
 int usage(const char* program) {
-  std::fprintf(stderr,
-               "usage: %s [--quick] [--set NAME]... [--methods LIST] [--pairs FILE] "
-               "[--sweep FILE]\n"
-               "       [--limit S] [--prefix-target S] [--budget S] [--max-reps N]\n"
-               "       [--sweep-max-candidates C] [--cell-scalar] [--list] [--flags]\n"
-               "methods: bgrid,sweep,direct_find,link_list,nanoflann,cell_any,cell_canonical\n"
-               "         (bgrid's reference run "
-               "always happens)\n",
-               program);
+  std::fprintf(
+      stderr,
+      "usage: %s [--quick] [--set NAME]... [--methods LIST] [--pairs FILE] "
+      "[--sweep FILE]\n"
+      "       [--limit S] [--prefix-target S] [--budget S] [--max-reps N]\n"
+      "       [--sweep-max-candidates C] [--cell-scalar] [--list] [--flags]\n"
+      "methods: bgrid,bgrid_any,sweep,direct_find,link_list,nanoflann,cell_any,cell_canonical\n"
+      "         (bgrid's reference run "
+      "always happens)\n",
+      program);
   return 2;
 }
 
