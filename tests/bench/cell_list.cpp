@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <vector>
 
 #include "bgrid/kernel.hpp"
@@ -24,7 +25,50 @@
 #define CELL_LIST_X86 0
 #endif
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace bgrid_bench {
+namespace cell_memory {
+
+// The list's arrays ask for transparent huge pages, as bgrid's buffers do: the search reads
+// them at scattered places, and with 4 KiB pages each such read of a large set also misses the
+// TLB (Linux gives huge pages only to memory that asks for them).
+constexpr std::size_t kHuge = std::size_t{2} << 20;
+
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}
+  static std::size_t align_of(std::size_t bytes) { return bytes >= kHuge ? kHuge : 64; }
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T), a = align_of(bytes);
+    void* p = ::operator new((bytes + a - 1) / a * a, std::align_val_t(a));
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (a == kHuge) (void)madvise(p, (bytes + a - 1) / a * a, MADV_HUGEPAGE);
+#endif
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) {
+    ::operator delete(p, std::align_val_t(align_of(n * sizeof(T))));
+  }
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const HugePageAllocator<U>&) const {
+    return false;
+  }
+};
+
+}  // namespace cell_memory
+
+template <class T>
+using Array = std::vector<T, cell_memory::HugePageAllocator<T>>;
 
 const char* cell_status_name(CellStatus s) {
   switch (s) {
@@ -75,8 +119,8 @@ struct Sink {
   double* w = nullptr;
   double* dwdx = nullptr;
   // The stash (threads other than the first).
-  std::vector<int> spi, spj;
-  std::vector<double> sw, sdwdx;
+  Array<int> spi, spj;
+  Array<double> sw, sdwdx;
 
   void reset_direct(int* a, int* b, double* c, double* d, std::int64_t cap) {
     direct = true;
@@ -199,7 +243,7 @@ struct alignas(64) Thread {
   std::vector<std::uint64_t> keys;
   // Any order: pair counts per sorted position over [base, base + counts.size()).
   int base = 0;
-  std::vector<int> counts;
+  Array<int> counts;
 
   Thread() {
     // Lanes past the batch's end are computed and discarded; zeros keep them harmless.
@@ -365,8 +409,8 @@ struct CellList<Dim>::Impl {
   std::int64_t required = 0;
   double candidates = 0.0;
   int cells[3] = {1, 1, 1};
-  std::vector<double> xs[Dim];
-  std::vector<int> id, start, cell, hist;
+  Array<double> xs[Dim];
+  Array<int> id, start, cell, hist;
   std::vector<std::unique_ptr<Thread<Dim>>> state;
   std::vector<double> box;  // per thread: lo and hi per axis, and a finite flag
 
