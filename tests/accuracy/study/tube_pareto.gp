@@ -38,7 +38,7 @@ unset multiplot
 # The rows of one curve are not adjacent in the table: awk selects them and sort orders them by x.
 # rows(kernel, series, N, x): "x L1_rho" of the kernel's rows in the series (N = 0: every N).
 rows(k, s, n, x) = sprintf("< awk '$1 == \"%s\" && $28 ~ /%s/ && (%d == 0 || $3 == %d) && $10 != \"-\" { print $%d, $10 }' tube_hdx.dat | sort -g", k, s, n, n, x)
-set output "tube_hdx.png"
+set output "tube_pareto_hdx.png"
 set multiplot layout 1,2 title "Sod shock tube, t = 0.2: L1 of density against h/dx (dx = the left spacing) and against N"
 set xlabel "h / dx (left spacings; the book: 8)"
 set xrange [1:40]

@@ -38,7 +38,7 @@
 #
 # Writes RESULTS/tube_hdx.dat (every setting), tube_pareto.dat (each search's front: the settings
 # no faster setting beats in L1 rho; and the best L1 rho within given times) and, with gnuplot,
-# tube_pareto.png (tube_pareto.gp) and tube_hdx.png.
+# tube_pareto.png and tube_pareto_hdx.png (tube_pareto.gp).
 set -eu
 
 if [ $# -lt 1 ]; then
