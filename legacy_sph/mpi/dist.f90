@@ -46,6 +46,15 @@ subroutine dist_begin()
     ! sums in a second pair loop, which would need a ghost update inside the book routine.
     call run_fail('heat_artificial is not supported by the MPI driver')
   end if
+  if (wall_mirror) then
+    ! wall_slip sets each virtual particle's velocity from its fluid neighbours' before the
+    ! density: a rank would need them all, also those that are ghosts of other ranks.
+    call run_fail('wall_mirror is not supported by the MPI driver')
+  end if
+  if (probe_speed > 0.d0) then
+    ! The probe is a one-process diagnostic: it prints per-particle force breakdowns.
+    call run_fail('probe_speed > 0 is not supported by the MPI driver')
+  end if
   dist_nreal = 0
   dist_nvirt = 0
   dist_nl = 0

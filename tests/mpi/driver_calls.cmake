@@ -35,6 +35,8 @@ set(replaced_direct_find dist_find)       # bgrid_mpi's search
 set(replaced_link_list dist_find)
 set(replaced_virt_part dist_virt)         # on rank 0, sent to every rank
 set(replaced_art_heat dist_begin)         # refused there
+set(replaced_wall_slip dist_begin)        # refused there (wall_mirror)
+set(replaced_probe_forces dist_begin)     # refused there (probe_speed > 0)
 set(replaced_run_fail "")                 # nnps = 3, which the MPI step does not offer
 
 calls_of(${LEGACY_DIR}/mpi/dist_io.f helpers)
