@@ -275,13 +275,13 @@ accuracy_run(hard.h_factor_cavity shear_cavity_bgrid "steps = 5, h_factor = 2.0"
 accuracy_run(hard.h_factor_hard_case hard_strong_shock_bgrid "steps = 5, h_factor = 8.0"
   EXPECT "h_factor applies to the book tube")
 
-# The cavity that converges (scene shear_cavity_converging: XSPH off, three rows of virtual
-# particles with no-slip velocities; study/cavity_converging.sh) at 20 x 20 and 30 x 30 to
-# t = 0.5 s with the study's dt and saves (11 saves from t = 0.3 s), both guards on: finite, in
-# the box, no particle faster than the lid at the saves; its centreline L1 against the reference
-# flow within bounds about 15 % above the measured 7.23e-2 (20) and 5.42e-2 (30); and falling
-# from 20 to 30 (measured ratio 0.75; the bound 0.92 fails a scheme that does not refine, as the
-# book's, whose L1 goes from 6.15e-2 to 5.93e-2, a ratio of 0.96). About 5 and 10 s.
+# The cavity that converges (scene shear_cavity_converging: the book's without XSPH;
+# study/cavity_converging.sh) at 20 x 20 and 30 x 30 to t = 0.5 s with the study's dt and saves
+# (11 saves from t = 0.3 s), both guards on: finite, in the box, no particle faster than the lid
+# at the saves; its centreline L1 against the reference flow within bounds about 15 % above the
+# measured 7.66e-2 (20) and 5.75e-2 (30); and falling from 20 to 30 (measured ratio 0.75; the
+# bound 0.92 fails a scheme that does not refine, as the book's, whose L1 goes from 6.15e-2 to
+# 5.93e-2, a ratio of 0.96). About 3 and 8 s.
 set(cavity_l1_sh sh ${CMAKE_CURRENT_SOURCE_DIR}/hard/cavity_l1.sh
   $<TARGET_FILE:accuracy_cavity_error> ${CMAKE_CURRENT_SOURCE_DIR}/results/cavity_reference.dat)
 accuracy_run(hard.cavity_converging_20 accuracy_cavity_conv_bgrid
@@ -296,9 +296,9 @@ foreach(n 20 30)
     ${hard_work}/hard.cavity_converging_${n})
 endforeach()
 accuracy_check(accuracy.cavity_converging_l1_20 hard.cavity_converging_20
-  ${cavity_l1_sh} max 8.3e-2 ${hard_work}/hard.cavity_converging_20)
+  ${cavity_l1_sh} max 8.8e-2 ${hard_work}/hard.cavity_converging_20)
 accuracy_check(accuracy.cavity_converging_l1_30 hard.cavity_converging_30
-  ${cavity_l1_sh} max 6.2e-2 ${hard_work}/hard.cavity_converging_30)
+  ${cavity_l1_sh} max 6.6e-2 ${hard_work}/hard.cavity_converging_30)
 accuracy_check(accuracy.cavity_converging_l1_falls
   "hard.cavity_converging_20;hard.cavity_converging_30"
   ${cavity_l1_sh} falls 0.92 ${hard_work}/hard.cavity_converging_20

@@ -173,6 +173,14 @@ for n in $CONV_PROJ_DIRECT; do projected direct "$n"; done
 for n in $CONV_PROJ_LINKLIST; do projected linklist "$n"; done
 for n in $CONV_PROJ_BGRID; do projected bgrid "$n"; done
 
+# The table sorted by method, whole or projected, and n (the runs of several calls are appended), so that
+# each method's points follow each other for the tables and the figure.
+{
+  grep '^#' "$table"
+  grep -v '^#' "$table" | sort -k1,1 -k18,18 -k2,2n
+} >"$table.sorted"
+mv "$table.sorted" "$table"
+
 # The observed order of the bgrid runs and the time each search needs to reach a given L1.
 awk '
   /^#/ { next }
@@ -190,9 +198,9 @@ awk '
     if (nb >= 2)
       printf "order %d -> %d: %.2f\n", bn[1], bn[nb], log(bl[1] / bl[nb]) / log(bn[nb] / bn[1])
     print "# CPU time (one thread) to reach L1 (log-log interpolation between the runs that bracket it; p: a projected run is one of them)"
-    split("3e-2 2e-2", targets, " ")
+    split("4e-2 3e-2 2.5e-2 2e-2", targets, " ")
     split("direct linklist bgrid", ms, " ")
-    for (t = 1; t <= 2; t++) {
+    for (t = 1; t <= 4; t++) {
       e = targets[t] + 0
       for (q = 1; q <= 3; q++) {
         m = ms[q]; found = 0

@@ -32,14 +32,28 @@ set multiplot layout 1,2 title "Shear cavity, Re = 1: centreline velocity L1 aga
 set xlabel "particles per side n"
 set ylabel "L1(u, v) on the centrelines"
 selc(m) = (strcol(1) eq m)
-plot "cavity.dat" using (selc("direct") ? $2 : 1/0):12 with linespoints pt 4 title "direct_find", \
-     "" using (selc("linklist") ? $2 : 1/0):12 with linespoints pt 6 title "link_list", \
-     "" using (selc("bgrid") ? $2 : 1/0):12 with linespoints pt 7 ps 0.6 title "bgrid"
-set xlabel "wall time of the run (s)"
-plot "cavity.dat" using (selc("direct") ? $5 : 1/0):12 with linespoints pt 4 title "direct_find", \
-     "" using (selc("linklist") ? $5 : 1/0):12 with linespoints pt 6 title "link_list", \
-     "" using (selc("bgrid") ? $5 : 1/0):12 with linespoints pt 7 ps 0.6 title "bgrid"
+# The book scene (cavity.dat, run_study.sh) and the scene that converges (cavity_converging.dat,
+# cavity_converging.sh: its CPU time, one thread; open symbols: projected from a short run).
+selp(m, p) = (strcol(1) eq m && strcol(18) eq p)
+plot "cavity.dat" using (selc("direct") ? $2 : 1/0):12 with linespoints pt 4 title "book, direct_find", \
+     "" using (selc("linklist") ? $2 : 1/0):12 with linespoints pt 6 title "book, link_list", \
+     "" using (selc("bgrid") ? $2 : 1/0):12 with linespoints pt 7 ps 0.6 title "book, bgrid", \
+     "cavity_converging.dat" using (selp("bgrid", "no") ? $2 : 1/0):13 with linespoints pt 5 lw 2 title "converging scene", \
+     [20:80] 0.68/x**0.73 title "slope -0.73" dt 2 lc rgb "gray"
+set xlabel "time of the run (s; converging scene: CPU time, one thread)"
+set key bottom left
+plot "cavity.dat" using (selc("direct") ? $5 : 1/0):12 with linespoints pt 4 title "book, direct_find", \
+     "" using (selc("linklist") ? $5 : 1/0):12 with linespoints pt 6 title "book, link_list", \
+     "" using (selc("bgrid") ? $5 : 1/0):12 with linespoints pt 7 ps 0.6 title "book, bgrid", \
+     "cavity_converging.dat" using (strcol(1) eq "direct" ? $6 : 1/0):13 with lines lc rgb "#d62728" notitle, \
+     "" using (selp("direct", "no") ? $6 : 1/0):13 with points pt 5 lc rgb "#d62728" title "converging, direct_find", \
+     "" using (selp("direct", "yes") ? $6 : 1/0):13 with points pt 4 lc rgb "#d62728" title "converging, direct_find (projected)", \
+     "" using (strcol(1) eq "linklist" ? $6 : 1/0):13 with lines lc rgb "#2ca02c" notitle, \
+     "" using (selp("linklist", "no") ? $6 : 1/0):13 with points pt 9 lc rgb "#2ca02c" title "converging, link_list", \
+     "" using (selp("linklist", "yes") ? $6 : 1/0):13 with points pt 8 lc rgb "#2ca02c" title "converging, link_list (projected)", \
+     "" using (selp("bgrid", "no") ? $6 : 1/0):13 with linespoints pt 7 lc rgb "#1f77b4" title "converging, bgrid"
 unset multiplot
+set key top right
 
 # ---- Shock-tube profiles over the exact solution ---------------------------------------------
 unset logscale
