@@ -52,6 +52,9 @@ program test_module_order
   end do
 
   call check_bad_order()
+  ! The lists of the last case: check_finish ends the program with a stop, after which the leak
+  ! checker of the sanitized build counts what is still allocated.
+  if (allocated(pi_c)) deallocate (pi_c, pj_c, c_c, pi_a, pj_a, c_a, w_c, dwdx_c, w_a, dwdx_a)
   call check_finish()
 
 contains
