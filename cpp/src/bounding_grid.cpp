@@ -350,10 +350,9 @@ void sort_counts(std::int64_t n, std::int64_t cells, GridStorage& g) {
 
 // inner by new number (after the registration, which reads it by caller's index): the cells in
 // order, each repeated for its particles.
-void renumber_inner(std::int64_t n, std::int64_t cells, GridStorage& g) {
+void renumber_inner(std::int64_t cells, GridStorage& g) {
   std::int32_t* inner = g.inner.data();
   const std::int32_t* first = g.cell_counts.data();
-  (void)n;
   for (std::int64_t c = 0; c < cells; ++c)
     std::fill(inner + first[c], inner + first[c + 1], static_cast<std::int32_t>(c));
 }
@@ -402,7 +401,7 @@ bool build_grid(const double* x, std::int64_t n, const GridLayout& layout, std::
     for (int part = thread_index(); part < parts; part += team_size())
       register_part<Dim>(part, parts, n, s, g, rank, counts, pos, outer);
   }
-  if (g.cell_ordered) renumber_inner(n, cells, g);
+  if (g.cell_ordered) renumber_inner(cells, g);
   return true;
 }
 

@@ -34,10 +34,6 @@ using detail::SearchOutput;
 // costs more than it saves. The output does not depend on it.
 constexpr std::int64_t kParallelGridMin = 50000;
 
-// From this many particles on the pair list is written with streaming stores (as the search
-// does; see stream_store.hpp).
-constexpr std::int64_t kStreamingStoresMin = 1 << 17;
-
 // The caller's coordinates x(dim, n), column-major as Fortran stores them: column j is particle
 // j + 1.
 template <int Dim>
@@ -222,6 +218,7 @@ struct PairFinder::Impl {
                                     int* counts, detail::SearchOptions options, int parts) {
     const bool kernel = !pairs_only;
     options.rows = cell_rows.ensure(n);
+    std::int64_t total = 0;
     for (;;) {
       SearchOutput cell;
       cell.capacity = cell_capacity;
@@ -229,8 +226,7 @@ struct PairFinder::Impl {
       cell.w = kernel ? cell_w.ensure(cell_capacity) : nullptr;
       cell.dwdx =
           kernel ? cell_dwdx.ensure(static_cast<std::size_t>(cell_capacity) * Dim) : nullptr;
-      const std::int64_t total =
-          detail::search_pairs<Dim>(in, n, cell, counts, options, search_scratch);
+      total = detail::search_pairs<Dim>(in, n, cell, counts, options, search_scratch);
       if (total <= cell_capacity) break;
       cell_capacity = total + total / 8;
       std::fill(counts, counts + n, 0);
@@ -243,12 +239,10 @@ struct PairFinder::Impl {
     cell.dwdx = kernel ? cell_dwdx.data() : nullptr;
     std::int64_t* sums = cell_sums.ensure(parts + 1);
     // Nothing is written when the pairs do not fit: the count is all the caller gets then.
-    std::int64_t total = 0;
-    for (std::int64_t a = 0; a < n; ++a) total += cell.rows[a];
     if (total > out.capacity) return total;
-    return detail::gather_rows<Dim>(cell, grid.rank.data(), n, parts, n >= kStreamingStoresMin,
-                                    sums, out.pair_i, out.pair_j, kernel ? out.w : nullptr,
-                                    kernel ? out.dwdx : nullptr);
+    return detail::gather_rows<Dim>(cell, grid.rank.data(), n, parts,
+                                    n >= detail::kStreamingStoresMin, sums, out.pair_i, out.pair_j,
+                                    kernel ? out.w : nullptr, kernel ? out.dwdx : nullptr);
   }
 
   template <int Dim>

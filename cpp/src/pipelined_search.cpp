@@ -15,10 +15,6 @@ namespace {
 // it saves. The output does not depend on it.
 constexpr std::int64_t kParallelSearchMin = 20000;
 
-// From this many particles on, the pair list is far larger than the caches and is written with
-// streaming stores (see stream_store.hpp).
-constexpr std::int64_t kStreamingStoresMin = 1 << 17;
-
 // The parallel search splits the particles into blocks, weighs them by their candidates (from
 // every kWeightSample-th particle, plus kParticleWork per particle) and gives each thread a
 // contiguous range of blocks (work_split.hpp). kCountCost[dim-1] is the time of counting a range

@@ -26,6 +26,10 @@
 
 namespace bgrid::detail {
 
+/// From this many particles on, the pair list is far larger than the caches, and the search and
+/// the canonical gather write it with streaming stores.
+inline constexpr std::int64_t kStreamingStoresMin = 1 << 17;
+
 /// dst[0, n) = src[0, n), with streaming stores where dst is 16-byte aligned.
 inline void stream_copy(double* dst, const double* src, int n) {
 #if BGRID_STREAM_STORES
