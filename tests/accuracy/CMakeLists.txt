@@ -277,18 +277,18 @@ accuracy_run(hard.h_factor_hard_case hard_strong_shock_bgrid "steps = 5, h_facto
 
 # The cavity that converges (scene shear_cavity_converging: the book's without XSPH;
 # study/cavity_converging.sh) at 20 x 20 and 30 x 30 to t = 0.5 s with the study's dt and saves
-# (11 saves from t = 0.3 s), both guards on: finite, in the box, no particle faster than the lid
-# at the saves; its centreline L1 against the reference flow within bounds about 15 % above the
-# measured 7.66e-2 (20) and 5.75e-2 (30); and falling from 20 to 30 (measured ratio 0.75; the
-# bound 0.92 fails a scheme that does not refine, as the book's, whose L1 goes from 6.15e-2 to
-# 5.93e-2, a ratio of 0.96). About 3 and 8 s.
+# (dt = 2.5e-5 (40/n)^2, 11 saves from t = 0.3 s), both guards on: finite, in the box, no particle
+# faster than the lid at the saves; its centreline L1 against the reference flow within bounds
+# about 15 % above the measured 7.67e-2 (20) and 5.75e-2 (30); and falling from 20 to 30 (measured
+# ratio 0.75; the bound 0.92 fails a scheme that does not refine, as the book's, whose L1 goes from
+# 6.15e-2 to 5.93e-2, a ratio of 0.96). About 1 and 4 s.
 set(cavity_l1_sh sh ${CMAKE_CURRENT_SOURCE_DIR}/hard/cavity_l1.sh
   $<TARGET_FILE:accuracy_cavity_error> ${CMAKE_CURRENT_SOURCE_DIR}/results/cavity_reference.dat)
 accuracy_run(hard.cavity_converging_20 accuracy_cavity_conv_bgrid
-  "n = 20, refine = .true., dt = 0.00020000000000000001, steps = 2500, print_step = 1000000, save_step = 100, series = .true., series_from = 1500, guard = 0.01, speed_guard = 10.0"
+  "n = 20, refine = .true., dt = 0.0001, steps = 5000, print_step = 1000000, save_step = 200, series = .true., series_from = 3000, guard = 0.01, speed_guard = 10.0"
   TIMEOUT 120)
 accuracy_run(hard.cavity_converging_30 accuracy_cavity_conv_bgrid
-  "n = 30, refine = .true., dt = 8.8888888888888893e-05, steps = 5625, print_step = 1000000, save_step = 225, series = .true., series_from = 3375, guard = 0.01, speed_guard = 10.0"
+  "n = 30, refine = .true., dt = 4.4444444444444447e-05, steps = 11250, print_step = 1000000, save_step = 450, series = .true., series_from = 6750, guard = 0.01, speed_guard = 10.0"
   TIMEOUT 180)
 foreach(n 20 30)
   accuracy_check(hard.cavity_converging_${n}.stable hard.cavity_converging_${n}

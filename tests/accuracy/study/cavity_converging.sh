@@ -1,7 +1,10 @@
 #!/bin/sh
 # The cavity that converges (outside CTest): scene shear_cavity_converging (Re = 1, n x n particles
-# in the 1 mm box, refine, dt = 5e-5 (40/n)^2, to t = 0.5 s) with the three searches, its
+# in the 1 mm box, refine, dt = 2.5e-5 (40/n)^2, to t = 0.5 s) with the three searches, its
 # centreline L1 against the reference flow of the study, and what each search needs in time.
+# The time step is half the book study's viscous limit 5e-5 (40/n)^2, the same rule for every n:
+# with that limit the 120 x 120 run blows up at the corner of the lid and the right wall (speed
+# guard at step 39,616, t = 0.220 s, a particle at 11 U), with half of it the run reaches t = 0.5 s.
 #
 #   tests/accuracy/study/cavity_converging.sh BUILD [RESULTS]
 #
@@ -20,7 +23,9 @@
 #   CONV_PROJ_BGRID    n where bgrid is projected too, to check the projection against its whole
 #                      runs ("20 40 80")
 #   CONV_PROJ_STEPS    steps of a short run (200)
-#   CONV_WORK          keeps the runs (default: a temporary folder)
+#   CONV_WORK          keeps the runs (default: a temporary folder); with the same CONV_WORK a
+#                      later call may add the direct_find run at an n, and the column "same" of
+#                      the earlier runs at that n is then filled in from the files kept there
 #   CONV_NEW=1         writes the table anew (default: appends)
 #
 # A projected point is the short run's time per step (its wall and CPU time, and the integrator's
@@ -83,7 +88,7 @@ if [ ! -f "$results/cavity_reference.dat" ]; then
 fi
 if [ "${CONV_NEW:-0}" = 1 ] || [ ! -f "$table" ]; then
   {
-    printf '# scene shear_cavity_converging, Re = 1, n x n, refine, dt = 5e-5 (40/n)^2, to t = 0.5 s, speed_guard = 10\n'
+    printf '# scene shear_cavity_converging, Re = 1, n x n, refine, dt = 2.5e-5 (40/n)^2, to t = 0.5 s, speed_guard = 10\n'
     printf '# centreline L1 as in cavity.dat (saves of t = 0.3 ... 0.5 s, units of U); projected: time per step of a short run times the steps, L1 of the bgrid run\n'
     printf '# method n steps dt wall_s cpu_s total_s search_s L1_u Linf_u L1_v Linf_v L1 Linf fluct max_speed same projected\n'
   } >"$table"
@@ -92,7 +97,7 @@ fi
 # full METHOD N: one whole run to t = 0.5 s, its line in the table.
 full() {
   n=$2
-  dt=$(awk -v n="$n" 'BEGIN { printf "%.17g", 5e-5 * (40 / n) ^ 2 }')
+  dt=$(awk -v n="$n" 'BEGIN { printf "%.17g", 2.5e-5 * (40 / n) ^ 2 }')
   steps=$(awk -v dt="$dt" 'BEGIN { printf "%d", 0.5 / dt + 0.5 }')
   save=$((steps / 25))
   from=$((steps * 3 / 5))
@@ -140,7 +145,7 @@ full() {
 # of the bgrid run at N (which must be in the table).
 projected() {
   n=$2
-  dt=$(awk -v n="$n" 'BEGIN { printf "%.17g", 5e-5 * (40 / n) ^ 2 }')
+  dt=$(awk -v n="$n" 'BEGIN { printf "%.17g", 2.5e-5 * (40 / n) ^ 2 }')
   steps=$(awk -v dt="$dt" 'BEGIN { printf "%d", 0.5 / dt + 0.5 }')
   dir=$work/$1_short_$n
   rm -rf "$dir"
@@ -172,6 +177,29 @@ for n in $CONV_NS_LINKLIST; do full linklist "$n"; done
 for n in $CONV_PROJ_DIRECT; do projected direct "$n"; done
 for n in $CONV_PROJ_LINKLIST; do projected linklist "$n"; done
 for n in $CONV_PROJ_BGRID; do projected bgrid "$n"; done
+
+# "same" of the whole runs that came before the direct_find run at their n (a later call, in the
+# same CONV_WORK, may add the direct_find run): compared now, from the files kept in CONV_WORK.
+marks=
+for d in "$work"/bgrid_* "$work"/linklist_*; do
+  m=${d##*/}
+  n=${m#*_}
+  m=${m%%_*}
+  case $n in *[!0-9]* | '') continue ;; esac
+  if [ -f "$d/f_xv.dat" ] && [ -f "$work/direct_$n/f_xv.dat" ]; then
+    if cmp -s "$work/direct_$n/f_xv.dat" "$d/f_xv.dat" &&
+      cmp -s "$work/direct_$n/f_state.dat" "$d/f_state.dat"; then
+      marks="$marks $m:$n:yes"
+    else
+      marks="$marks $m:$n:no"
+    fi
+  fi
+done
+awk -v marks="$marks" '
+  BEGIN { k = split(marks, ms, " "); for (i = 1; i <= k; i++) { split(ms[i], p, ":"); mk[p[1] ":" p[2]] = p[3] } }
+  !/^#/ && $17 == "-" && $18 == "no" && (($1 ":" $2) in mk) { sub(/ - no$/, " " mk[$1 ":" $2] " no") }
+  { print }' "$table" >"$table.same"
+mv "$table.same" "$table"
 
 # The table sorted by method, whole or projected, and n (the runs of several calls are appended), so that
 # each method's points follow each other for the tables and the figure.
