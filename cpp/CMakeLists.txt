@@ -10,6 +10,8 @@ add_library(bgrid_objects OBJECT
   src/bounding_grid.cpp
   src/pair_finder.cpp
   src/pipelined_search.cpp
+  src/run_grid.cpp
+  src/run_search.cpp
   src/work_split.cpp
   src/c_api.cpp)
 target_link_libraries(bgrid_objects PRIVATE bgrid_warnings bgrid_exact_fp bgrid_native)

@@ -19,6 +19,7 @@
 #include "input_scan.hpp"
 #include "parallel.hpp"
 #include "pipelined_search.hpp"
+#include "run_grid.hpp"
 #include "simd_isa.hpp"
 
 namespace bgrid {
@@ -56,6 +57,7 @@ struct PairFinder::Impl {
   std::int64_t required = 0;
 
   detail::GridStorage grid;
+  detail::RunGrid runs;  // the any-order search's grid
   detail::SearchScratch search_scratch;
   Buffer<double> scan_results;
   Buffer<bool> scan_flags;
@@ -77,7 +79,7 @@ struct PairFinder::Impl {
   }
 
   double bytes() const {
-    return grid.bytes() +
+    return grid.bytes() + runs.bytes() +
            static_cast<double>(search_scratch.bytes() + scan_results.bytes() + scan_flags.bytes() +
                                cell_x.bytes() + cell_h.bytes() + cell_counts.bytes() +
                                cell_rows.bytes() + cell_row_begin.bytes() + cell_sums.bytes() +
@@ -245,6 +247,56 @@ struct PairFinder::Impl {
                                     kernel ? out.w : nullptr, kernel ? out.dwdx : nullptr);
   }
 
+  // Any order on the run grid planned in `runs` (run_grid.hpp): the particles sorted by cell,
+  // the search of their half stencils, and countiac back in the caller's numbering.
+  template <int Dim>
+  Status find_any_on_runs(const Particles& p, KernelType kind, double scale, bool uniform,
+                          int threads, const Bounds& bounds, PairList& out) {
+    const std::int64_t n = p.n;
+    const int parts = n >= kParallelGridMin ? threads : 1;
+    detail::build_run_grid<Dim>(p.x, uniform ? nullptr : p.h, n, bounds, parts, runs);
+    for (int d = 0; d < Dim; ++d) used[d] = runs.n[d];
+    int* counts = cell_counts.ensure(n);
+    std::fill(counts, counts + n, 0);
+    SearchInput in;
+    for (int d = 0; d < Dim; ++d) in.axis[d] = runs.xs.data() + static_cast<std::size_t>(d) * n;
+    in.filter.h = uniform ? p.h : runs.hs.data();
+    in.filter.scale = scale;
+    in.filter.threshold =
+        uniform ? detail::sqrt_threshold(detail::support_radius(scale, p.h[0])) : 0.0;
+    in.h0 = p.h[0];
+    in.run_cell = runs.sorted_cell.data();
+    in.start = runs.start.data();
+    in.row = Dim >= 2 ? runs.stride[1] : 0;
+    in.plane = Dim >= 3 ? runs.stride[2] : 0;
+    SearchOutput so;
+    so.capacity = out.capacity;
+    so.pair_i = out.pair_i;
+    so.pair_j = out.pair_j;
+    so.w = out.w;
+    so.dwdx = out.dwdx;
+    detail::SearchOptions options;
+    options.kind = kind;
+    options.uniform = uniform;
+    options.pairs_only = pairs_only;
+    options.threads = threads;
+    options.perm = runs.perm.data();
+    const std::int64_t total = detail::search_runs<Dim>(in, n, so, counts, options, search_scratch);
+    detail::scatter_counts(counts, runs.perm.data(), n, parts, out.countiac);
+    return finish(total, out);
+  }
+
+  // The outcome of a search of `total` pairs.
+  Status finish(std::int64_t total, PairList& out) {
+    required = total;
+    out.niac = static_cast<int>(std::min<std::int64_t>(total, INT_MAX));
+    if (total > out.capacity)
+      return fail(Status::kCapacityExceeded,
+                  "%lld pairs do not fit in max_interaction = %d; retry with at least %lld",
+                  static_cast<long long>(total), out.capacity, static_cast<long long>(total));
+    return Status::kOk;
+  }
+
   template <int Dim>
   Status find_dim(const Particles& p, int skf, PairList& out) {
     const std::int64_t n = p.n;
@@ -265,6 +317,15 @@ struct PairFinder::Impl {
 
     const KernelType kind = static_cast<KernelType>(skf);
     const double scale = support_scale(kind);
+    if (order == Order::kAny) {
+      const std::array<int, 3>& req = requested[Dim - 1];
+      const bool automatic =
+          std::all_of(req.begin(), req.begin() + Dim, [](int v) { return v == 0; });
+      const double reach =
+          detail::conservative_reach(detail::support_radius(scale, hmax), bounds.max_abs);
+      if (automatic && detail::plan_run_grid(Dim, bounds, reach, detail::max_cells(n), runs))
+        return find_any_on_runs<Dim>(p, kind, scale, uniform, threads, bounds, out);
+    }
     build_grid<Dim>(X, bounds, detail::support_radius(scale, hmax), threads);
 
     // In cell order the search reads copies in the grid's numbering and counts by it.
@@ -312,14 +373,7 @@ struct PairFinder::Impl {
       total = detail::search_pairs<Dim>(in, n, so, counts, options, search_scratch);
     }
     if (grid.cell_ordered) detail::scatter_counts(counts, grid.perm.data(), n, parts, out.countiac);
-
-    required = total;
-    out.niac = static_cast<int>(std::min<std::int64_t>(total, INT_MAX));
-    if (total > out.capacity)
-      return fail(Status::kCapacityExceeded,
-                  "%lld pairs do not fit in max_interaction = %d; retry with at least %lld",
-                  static_cast<long long>(total), out.capacity, static_cast<long long>(total));
-    return Status::kOk;
+    return finish(total, out);
   }
 
   Status find(const Particles& p, int skf, PairList& out) {

@@ -1,196 +1,35 @@
-// The search over all particles, serial or pipelined (see pipelined_search.hpp), and its
-// dispatch to the (dimension, kernel, h form, output) instantiation of the hot loop.
+// The search over the bounding grid's outer lists (pair_search.hpp), through the driver of
+// search_driver.hpp.
 #include "pipelined_search.hpp"
 
-#include <algorithm>
-
-#include "parallel.hpp"
-#include "simd_isa.hpp"
-#include "work_split.hpp"
+#include "search_driver.hpp"
 
 namespace bgrid::detail {
 namespace {
 
-// Below this many particles the search runs on one thread: a parallel region costs more than
-// it saves. The output does not depend on it.
-constexpr std::int64_t kParallelSearchMin = 20000;
-
-// The parallel search splits the particles into blocks, weighs them by their candidates (from
-// every kWeightSample-th particle, plus kParticleWork per particle) and gives each thread a
-// contiguous range of blocks (work_split.hpp). kCountCost[dim-1] is the time of counting a range
-// relative to filling it, measured on lattices (the counting filter stores nothing and evaluates
-// no kernel; the fill's share of kernel work per candidate grows with the dimension).
-constexpr std::int64_t kMinBlock = 1024;
-constexpr int kBlocksPerThread = 64;
-constexpr std::int64_t kWeightSample = 8;
-constexpr std::int64_t kParticleWork = 8;
-constexpr double kCountCost[3] = {0.15, 0.3, 0.4};
-
-// The state a pipelined search shares among its threads.
-struct Pipeline {
-  std::int64_t n = 0;
-  std::int64_t blocks = 0;
-  std::int64_t* prefix = nullptr;  // blocks + 1: the block weights, then their prefix sums
-  std::int64_t* bounds = nullptr;  // per thread: its first block (team + 1 values)
-  std::int64_t* begins = nullptr;  // per thread: its first particle (team + 1 values)
-  std::int64_t* filled = nullptr;  // per thread: the end of its pairs in the output
-  int* priv = nullptr;             // (threads - 1) * n: the counts of threads 1, 2, ...
-  std::atomic<std::int64_t>* counted = nullptr;  // per thread: a range's count, -1 until known
-  int team = 1;                                  // the threads the region got
+// Particle i's candidates: the particles after it in the outer list of its inner cell.
+struct OuterListWalk {
+  static constexpr bool kRuns = false;
+  template <int Dim>
+  static std::int64_t weight(const SearchInput& in, std::int64_t i) {
+    return in.end[in.inner[i]] - in.pos[i] - 1;
+  }
+  template <int Dim, bool kUniform>
+  static std::int64_t count(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1) {
+    return count_pairs<Dim, kUniform>(isa, in, i0, i1);
+  }
+  template <int Dim, bool kUniform, class Sink>
+  static void scan(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1, Sink& sink) {
+    scan_particles<Dim, kUniform>(isa, in, i0, i1, sink);
+  }
 };
-
-// The blocks and the scratch space for a search of n particles on up to `threads` threads.
-Pipeline prepare(std::int64_t n, int threads, SearchScratch& scratch) {
-  Pipeline p;
-  p.n = n;
-  p.blocks = std::max<std::int64_t>(
-      threads, std::min<std::int64_t>(n / kMinBlock, threads * kBlocksPerThread));
-  p.prefix = scratch.block_pairs.ensure(static_cast<std::size_t>(p.blocks) + 1 + 3 * (threads + 1));
-  p.bounds = p.prefix + p.blocks + 1;
-  p.begins = p.bounds + threads + 1;
-  p.filled = p.begins + threads + 1;
-  p.priv = scratch.private_counts.ensure(static_cast<std::size_t>(threads - 1) * n);
-  if (scratch.published_size < threads) {
-    scratch.published.reset(new std::atomic<std::int64_t>[threads]);
-    scratch.published_size = threads;
-  }
-  p.counted = scratch.published.get();
-  return p;
-}
-
-// The work of each block, from a sample of its particles: candidates plus a per-particle cost.
-// A worksharing loop of the calling team.
-void weigh_blocks(const SearchInput& in, const Pipeline& p) {
-#pragma omp for schedule(static)
-  for (std::int64_t b = 0; b < p.blocks; ++b) {
-    std::int64_t i0, i1, work = 0;
-    split_range(p.n, static_cast<int>(p.blocks), static_cast<int>(b), i0, i1);
-    for (std::int64_t i = i0; i < i1; i += kWeightSample)
-      work += in.end[in.inner[i]] - in.pos[i] - 1 + kParticleWork;
-    p.prefix[b + 1] = work;
-  }
-}
-
-// The ranges of the team's threads, from the block weights (one thread runs this).
-void split_ranges(Pipeline& p, int team, double count_cost) {
-  p.team = team;
-  p.prefix[0] = 0;
-  for (std::int64_t b = 0; b < p.blocks; ++b) p.prefix[b + 1] += p.prefix[b];
-  split_pipelined(p.prefix, p.blocks, team, count_cost, p.bounds);
-  for (int u = 0; u <= team; ++u) {
-    std::int64_t i1;
-    split_range(p.n, static_cast<int>(p.blocks), static_cast<int>(p.bounds[u]), p.begins[u], i1);
-  }
-  for (int u = 0; u < team; ++u) p.counted[u].store(-1, std::memory_order_relaxed);
-}
-
-// Where thread t's pairs start in the output. Thread t >= 1 counts the range before its own,
-// publishes that count, and adds up the counts of all earlier ranges as they arrive. It spins
-// on them rather than blocking: each is published by a thread that started at the same time
-// and counts one range, which the split sized to end about when the fills before it need it,
-// so the waits are short (with more threads than free cores a descheduled thread makes the
-// later ones spin until it runs again; the result is the same).
-template <int Dim, bool kUniform>
-std::int64_t pipeline_offset(Isa isa, const SearchInput& in, const Pipeline& p, int t) {
-  if (t == 0) return 0;
-  p.counted[t - 1].store(count_pairs<Dim, kUniform>(isa, in, p.begins[t - 1], p.begins[t]),
-                         std::memory_order_release);
-  std::int64_t offset = 0;
-  for (int u = 0; u < t; ++u) {
-    std::int64_t c;
-    while ((c = p.counted[u].load(std::memory_order_acquire)) < 0) {
-    }
-    offset += c;
-  }
-  return offset;
-}
-
-// countiac += the counts of threads 1, 2, ... In index order thread u counted only from its
-// first particle on (every partner comes after the particle); in cell order (`everywhere`) it
-// may have counted any particle. A worksharing loop of the calling team.
-void sum_counts(int* countiac, const Pipeline& p, bool everywhere) {
-#pragma omp for schedule(static)
-  for (std::int64_t i = 0; i < p.n; ++i) {
-    int sum = countiac[i];
-    for (int u = 1; u < p.team && (everywhere || p.begins[u] <= i); ++u)
-      sum += p.priv[static_cast<std::size_t>(u - 1) * p.n + i];
-    countiac[i] = sum;
-  }
-}
-
-// Pipelined over contiguous ranges of particles (see work_split.hpp): thread 0 fills the first
-// range right away; thread t counts range t-1, waits for the counts of the ranges before it,
-// and fills range t at the offset they give. Each thread adds its pairs to its own part of
-// countiac (thread 0 to countiac itself), summed at the end.
-template <int Dim, KernelType Kind, bool kUniform, bool kKernel>
-std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const SearchOutput& out,
-                              int* countiac, int threads, const std::int32_t* perm,
-                              std::int32_t* rows, SearchScratch& scratch) {
-  using Writer = WriteSink<Dim, Kind, kUniform, kKernel>;
-  const Isa isa = active_isa();
-  const bool stream = n >= kStreamingStoresMin;
-  Pipeline p = prepare(n, threads, scratch);
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = thread_index();
-    weigh_blocks(in, p);
-#pragma omp single
-    split_ranges(p, team_size(), kCountCost[Dim - 1]);
-    const std::int64_t begin = p.begins[t], stop = p.begins[t + 1];
-    const std::int64_t offset = pipeline_offset<Dim, kUniform>(isa, in, p, t);
-    int* counts = t == 0 ? countiac : p.priv + static_cast<std::size_t>(t - 1) * n;
-    if (t > 0) std::fill(counts + (perm != nullptr ? 0 : begin), counts + n, 0);
-    Writer sink(in, out, counts, offset, stream, perm);
-    sink.rows = rows;
-    scan_particles<Dim, kUniform>(isa, in, begin, stop, sink);
-    sink.finish();
-    p.filled[t] = sink.k;
-#pragma omp barrier
-    sum_counts(countiac, p, perm != nullptr);
-  }
-  return p.filled[p.team - 1];
-}
-
-template <int Dim, KernelType Kind, bool kUniform, bool kKernel>
-std::int64_t search(const SearchInput& in, std::int64_t n, const SearchOutput& out, int* countiac,
-                    const SearchOptions& o, SearchScratch& scratch) {
-  const int threads = o.threads;
-  if (threads > 1 && n >= kParallelSearchMin)
-    return pipelined_search<Dim, Kind, kUniform, kKernel>(in, n, out, countiac, threads, o.perm,
-                                                          o.rows, scratch);
-  WriteSink<Dim, Kind, kUniform, kKernel> sink(in, out, countiac, 0, n >= kStreamingStoresMin,
-                                               o.perm);
-  sink.rows = o.rows;
-  scan_particles<Dim, kUniform>(active_isa(), in, 0, n, sink);
-  sink.finish();
-  return sink.k;
-}
-
-template <int Dim, KernelType Kind>
-std::int64_t search_kind(const SearchInput& in, std::int64_t n, const SearchOutput& out,
-                         int* countiac, const SearchOptions& o, SearchScratch& scratch) {
-  if (o.uniform) {
-    return o.pairs_only ? search<Dim, Kind, true, false>(in, n, out, countiac, o, scratch)
-                        : search<Dim, Kind, true, true>(in, n, out, countiac, o, scratch);
-  }
-  return o.pairs_only ? search<Dim, Kind, false, false>(in, n, out, countiac, o, scratch)
-                      : search<Dim, Kind, false, true>(in, n, out, countiac, o, scratch);
-}
 
 }  // namespace
 
 template <int Dim>
 std::int64_t search_pairs(const SearchInput& in, std::int64_t n, const SearchOutput& out,
                           int* countiac, const SearchOptions& options, SearchScratch& scratch) {
-  switch (options.kind) {
-    case KernelType::kCubicSpline:
-      return search_kind<Dim, KernelType::kCubicSpline>(in, n, out, countiac, options, scratch);
-    case KernelType::kGaussian:
-      return search_kind<Dim, KernelType::kGaussian>(in, n, out, countiac, options, scratch);
-    case KernelType::kQuinticSpline:
-      break;
-  }
-  return search_kind<Dim, KernelType::kQuinticSpline>(in, n, out, countiac, options, scratch);
+  return driver::search_with_kernel<OuterListWalk, Dim>(in, n, out, countiac, options, scratch);
 }
 
 template std::int64_t search_pairs<1>(const SearchInput&, std::int64_t, const SearchOutput&, int*,

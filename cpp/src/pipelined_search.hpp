@@ -53,6 +53,17 @@ template <int Dim>
 std::int64_t search_pairs(const SearchInput& in, std::int64_t n, const SearchOutput& out,
                           int* countiac, const SearchOptions& options, SearchScratch& scratch);
 
+/**
+ * The same on a run grid (run_grid.hpp; the run fields of `in`), in any order: each pair once,
+ * pair_i < pair_j, every value as search_pairs computes it; the order of the pairs depends on the
+ * thread count. options.perm must be the grid's; countiac is counted by its numbers.
+ *
+ * May throw std::bad_alloc (the scratch space grows).
+ */
+template <int Dim>
+std::int64_t search_runs(const SearchInput& in, std::int64_t n, const SearchOutput& out,
+                         int* countiac, const SearchOptions& options, SearchScratch& scratch);
+
 }  // namespace bgrid::detail
 
 #endif  // BGRID_SRC_PIPELINED_SEARCH_HPP

@@ -1,0 +1,121 @@
+// The run grid: its divisions, and the counting sort of the particles into its cells.
+#include "run_grid.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "parallel.hpp"
+
+namespace bgrid::detail {
+namespace {
+
+// Cells are at least reach * (1 + kWidthMargin) wide. Why a partner j of i (|x_j - x_i| <=
+// reach per axis) is then never more than one cell away: with t = fl(fl(v - lo) * inv) and
+// inv = fl(n / extent), the rounding errors of t_j - t_i stay below 4.1 * 2^-53 * n + 2^-52 in
+// cells, while the exact part is at most n * reach / extent <= 1 / (1 + 2^-16). For any n below
+// 2^36 their sum is below 1, so floor(t_j) <= floor(t_i) + 1 (the clamp to [0, n - 1] only
+// shrinks differences). The divisions are checked against a margin of 2^-15, which the
+// rounding of that check cannot bring below 2^-16.
+constexpr double kWidthCheck = 0x1p-15;
+
+}  // namespace
+
+bool plan_run_grid(int dim, const Bounds& bounds, double reach, std::int64_t max_cells,
+                   RunGrid& g) {
+  const double width = reach * (1.0 + kWidthCheck);
+  double cells = 1.0;
+  for (int d = 0; d < 3; ++d) {
+    g.n[d] = 1;
+    if (d >= dim) continue;
+    const double extent = bounds.hi[d] - bounds.lo[d];
+    double k = extent / width;  // NaN (Inf / Inf) and 0 / 0 fail the test below
+    if (!(k >= 2.0)) {
+      cells *= 3.0;
+      continue;
+    }
+    if (k > static_cast<double>(max_cells)) return false;
+    int m = static_cast<int>(k);
+    while (m > 1 && !(extent / m >= width)) --m;
+    g.n[d] = m;
+    cells *= m + 2.0;
+  }
+  if (cells > static_cast<double>(max_cells)) return false;
+  g.stride = {1, g.n[0] + 2, static_cast<std::int64_t>(g.n[0] + 2) * (g.n[1] + 2)};
+  g.cells = static_cast<std::int64_t>(cells);
+  return true;
+}
+
+template <int Dim>
+void build_run_grid(const double* x, const double* h, std::int64_t n, const Bounds& bounds,
+                    int parts, RunGrid& g) {
+  double lo[Dim], inv[Dim], last[Dim];
+  for (int d = 0; d < Dim; ++d) {
+    lo[d] = bounds.lo[d];
+    last[d] = g.n[d] - 1.0;
+    inv[d] = g.n[d] > 1 ? g.n[d] / (bounds.hi[d] - bounds.lo[d]) : 0.0;
+  }
+  const std::int64_t cells = g.cells;
+  std::int32_t* cell = g.cell.ensure(n);
+  std::int32_t* sorted_cell = g.sorted_cell.ensure(n);
+  std::int64_t* start = g.start.ensure(cells + 1);
+  std::int32_t* counts = g.counts.ensure(static_cast<std::size_t>(parts) * cells);
+  std::int32_t* perm = g.perm.ensure(n);
+  double* xs = g.xs.ensure(static_cast<std::size_t>(n) * Dim);
+  double* hs = h != nullptr ? g.hs.ensure(n) : nullptr;
+  const std::array<std::int64_t, 3> stride = g.stride;
+
+#pragma omp parallel num_threads(parts)
+  {
+    // The team may be smaller than asked for: its size, not `parts`, splits the work.
+    const int part = thread_index(), team = team_size();
+    std::int64_t j0, j1;
+    split_range(n, team, part, j0, j1);
+    std::int32_t* mine = counts + static_cast<std::size_t>(part) * cells;
+    std::memset(mine, 0, sizeof(std::int32_t) * cells);
+    for (std::int64_t j = j0; j < j1; ++j) {
+      std::int64_t c = 0;
+      for (int d = 0; d < Dim; ++d)
+        c += (cell_of(x[j * Dim + d], lo[d], inv[d], last[d]) + 1) * stride[d];
+      cell[j] = static_cast<std::int32_t>(c);
+      ++mine[c];
+    }
+#pragma omp barrier
+    // The cursors: part p's particles of cell c follow those of the parts before it, so that
+    // every cell keeps the caller's order (a stable sort).
+#pragma omp single
+    {
+      std::int64_t at = 0;
+      for (std::int64_t c = 0; c < cells; ++c) {
+        start[c] = at;
+        for (int p = 0; p < team; ++p) {
+          std::int32_t& v = counts[static_cast<std::size_t>(p) * cells + c];
+          const std::int32_t here = v;
+          v = static_cast<std::int32_t>(at);
+          at += here;
+        }
+      }
+      start[cells] = at;
+    }
+    for (std::int64_t j = j0; j < j1; ++j) {
+      const std::int32_t k = mine[cell[j]]++;
+      perm[k] = static_cast<std::int32_t>(j);
+      sorted_cell[k] = cell[j];
+    }
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (std::int64_t a = 0; a < n; ++a) {
+      const std::int64_t j = perm[a];
+      for (int d = 0; d < Dim; ++d) xs[d * n + a] = x[j * Dim + d];
+      if (hs != nullptr) hs[a] = h[j];
+    }
+  }
+}
+
+template void build_run_grid<1>(const double*, const double*, std::int64_t, const Bounds&, int,
+                                RunGrid&);
+template void build_run_grid<2>(const double*, const double*, std::int64_t, const Bounds&, int,
+                                RunGrid&);
+template void build_run_grid<3>(const double*, const double*, std::int64_t, const Bounds&, int,
+                                RunGrid&);
+
+}  // namespace bgrid::detail

@@ -1,0 +1,91 @@
+// The any-order search on a run grid (run_search.hpp), through the driver of search_driver.hpp.
+#include "run_search.hpp"
+
+#include "pipelined_search.hpp"
+#include "search_driver.hpp"
+
+namespace bgrid::detail {
+namespace {
+
+// One entry point per instruction set; `flatten` inlines the test, the sink and the kernel
+// batch into it, so that all of them are compiled for that instruction set.
+template <int Dim, bool kUniform, class Sink>
+BGRID_FLATTEN void run_scan_generic(const SearchInput& in, std::int64_t i0, std::int64_t i1,
+                                    Sink& sink) {
+  run_scan_body<Isa::kGeneric, Dim, kUniform>(in, i0, i1, sink);
+}
+template <int Dim, bool kUniform>
+BGRID_FLATTEN std::int64_t run_count_generic(const SearchInput& in, std::int64_t i0,
+                                             std::int64_t i1) {
+  return run_count_body<Isa::kGeneric, Dim, kUniform>(in, i0, i1);
+}
+#if BGRID_X86_SIMD
+template <int Dim, bool kUniform, class Sink>
+BGRID_FLATTEN BGRID_TARGET_AVX2 void run_scan_avx2(const SearchInput& in, std::int64_t i0,
+                                                   std::int64_t i1, Sink& sink) {
+  run_scan_body<Isa::kAvx2, Dim, kUniform>(in, i0, i1, sink);
+}
+template <int Dim, bool kUniform, class Sink>
+BGRID_FLATTEN BGRID_TARGET_AVX512 void run_scan_avx512(const SearchInput& in, std::int64_t i0,
+                                                       std::int64_t i1, Sink& sink) {
+  run_scan_body<Isa::kAvx512, Dim, kUniform>(in, i0, i1, sink);
+}
+template <int Dim, bool kUniform>
+BGRID_FLATTEN BGRID_TARGET_AVX2 std::int64_t run_count_avx2(const SearchInput& in, std::int64_t i0,
+                                                            std::int64_t i1) {
+  return run_count_body<Isa::kAvx2, Dim, kUniform>(in, i0, i1);
+}
+template <int Dim, bool kUniform>
+BGRID_FLATTEN BGRID_TARGET_AVX512 std::int64_t run_count_avx512(const SearchInput& in,
+                                                                std::int64_t i0, std::int64_t i1) {
+  return run_count_body<Isa::kAvx512, Dim, kUniform>(in, i0, i1);
+}
+#endif
+
+// Particle a's candidates: the runs of its half stencil. run_filter counts the partners, and the
+// pairs come with either particle first in the caller's numbering: the sink of kRuns.
+struct RunWalk {
+  static constexpr bool kRuns = true;
+  template <int Dim>
+  static std::int64_t weight(const SearchInput& in, std::int64_t a) {
+    std::int64_t lo[5], hi[5], w = 0;
+    const int runs = half_stencil<Dim>(in, a, lo, hi);
+    for (int r = 0; r < runs; ++r) w += std::max<std::int64_t>(0, hi[r] - lo[r]);
+    return w;
+  }
+  template <int Dim, bool kUniform>
+  static std::int64_t count(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1) {
+#if BGRID_X86_SIMD
+    if (isa == Isa::kAvx512) return run_count_avx512<Dim, kUniform>(in, i0, i1);
+    if (isa == Isa::kAvx2) return run_count_avx2<Dim, kUniform>(in, i0, i1);
+#endif
+    (void)isa;
+    return run_count_generic<Dim, kUniform>(in, i0, i1);
+  }
+  template <int Dim, bool kUniform, class Sink>
+  static void scan(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1, Sink& sink) {
+#if BGRID_X86_SIMD
+    if (isa == Isa::kAvx512) return run_scan_avx512<Dim, kUniform>(in, i0, i1, sink);
+    if (isa == Isa::kAvx2) return run_scan_avx2<Dim, kUniform>(in, i0, i1, sink);
+#endif
+    (void)isa;
+    run_scan_generic<Dim, kUniform>(in, i0, i1, sink);
+  }
+};
+
+}  // namespace
+
+template <int Dim>
+std::int64_t search_runs(const SearchInput& in, std::int64_t n, const SearchOutput& out,
+                         int* countiac, const SearchOptions& options, SearchScratch& scratch) {
+  return driver::search_with_kernel<RunWalk, Dim>(in, n, out, countiac, options, scratch);
+}
+
+template std::int64_t search_runs<1>(const SearchInput&, std::int64_t, const SearchOutput&, int*,
+                                     const SearchOptions&, SearchScratch&);
+template std::int64_t search_runs<2>(const SearchInput&, std::int64_t, const SearchOutput&, int*,
+                                     const SearchOptions&, SearchScratch&);
+template std::int64_t search_runs<3>(const SearchInput&, std::int64_t, const SearchOutput&, int*,
+                                     const SearchOptions&, SearchScratch&);
+
+}  // namespace bgrid::detail

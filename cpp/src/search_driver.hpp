@@ -1,0 +1,209 @@
+// The driver of a search over all particles, whatever walks the candidates (a Walk: the outer
+// lists of the bounding grid, pipelined_search.cpp, or the runs of the run grid,
+// run_search.cpp): on one thread for small inputs, otherwise pipelined over contiguous ranges
+// of particles, one per thread (the split is in work_split.hpp), and the dispatch to the
+// (dimension, kernel, h form, output) instantiation of the hot loop.
+//
+// A Walk provides weight<Dim>(in, i) (the candidates of particle i, for the split), count<Dim,
+// kUniform>(isa, in, i0, i1) (the pairs of a range, nothing written), scan<Dim, kUniform>(isa,
+// in, i0, i1, sink) (the pairs of a range, to a WriteSink) and kRuns (the WriteSink's).
+#ifndef BGRID_SRC_SEARCH_DRIVER_HPP
+#define BGRID_SRC_SEARCH_DRIVER_HPP
+
+#include <algorithm>
+#include <atomic>
+
+#include "parallel.hpp"
+#include "pipelined_search.hpp"
+#include "simd_isa.hpp"
+#include "work_split.hpp"
+
+namespace bgrid::detail::driver {
+
+// Below this many particles the search runs on one thread: a parallel region costs more than
+// it saves. The output does not depend on it.
+constexpr std::int64_t kParallelSearchMin = 20000;
+
+// The parallel search splits the particles into blocks, weighs them by their candidates (from
+// every kWeightSample-th particle, plus kParticleWork per particle) and gives each thread a
+// contiguous range of blocks (work_split.hpp). kCountCost[dim-1] is the time of counting a range
+// relative to filling it, measured on lattices (the counting filter stores nothing and evaluates
+// no kernel; the fill's share of kernel work per candidate grows with the dimension).
+constexpr std::int64_t kMinBlock = 1024;
+constexpr int kBlocksPerThread = 64;
+constexpr std::int64_t kWeightSample = 8;
+constexpr std::int64_t kParticleWork = 8;
+constexpr double kCountCost[3] = {0.15, 0.3, 0.4};
+
+// The state a pipelined search shares among its threads.
+struct Pipeline {
+  std::int64_t n = 0;
+  std::int64_t blocks = 0;
+  std::int64_t* prefix = nullptr;  // blocks + 1: the block weights, then their prefix sums
+  std::int64_t* bounds = nullptr;  // per thread: its first block (team + 1 values)
+  std::int64_t* begins = nullptr;  // per thread: its first particle (team + 1 values)
+  std::int64_t* filled = nullptr;  // per thread: the end of its pairs in the output
+  int* priv = nullptr;             // (threads - 1) * n: the counts of threads 1, 2, ...
+  std::atomic<std::int64_t>* counted = nullptr;  // per thread: a range's count, -1 until known
+  int team = 1;                                  // the threads the region got
+};
+
+// The blocks and the scratch space for a search of n particles on up to `threads` threads.
+inline Pipeline prepare(std::int64_t n, int threads, SearchScratch& scratch) {
+  Pipeline p;
+  p.n = n;
+  p.blocks = std::max<std::int64_t>(
+      threads, std::min<std::int64_t>(n / kMinBlock, threads * kBlocksPerThread));
+  p.prefix = scratch.block_pairs.ensure(static_cast<std::size_t>(p.blocks) + 1 + 3 * (threads + 1));
+  p.bounds = p.prefix + p.blocks + 1;
+  p.begins = p.bounds + threads + 1;
+  p.filled = p.begins + threads + 1;
+  p.priv = scratch.private_counts.ensure(static_cast<std::size_t>(threads - 1) * n);
+  if (scratch.published_size < threads) {
+    scratch.published.reset(new std::atomic<std::int64_t>[threads]);
+    scratch.published_size = threads;
+  }
+  p.counted = scratch.published.get();
+  return p;
+}
+
+// The work of each block, from a sample of its particles: candidates plus a per-particle cost.
+// A worksharing loop of the calling team.
+template <class Walk, int Dim>
+void weigh_blocks(const SearchInput& in, const Pipeline& p) {
+#pragma omp for schedule(static)
+  for (std::int64_t b = 0; b < p.blocks; ++b) {
+    std::int64_t i0, i1, work = 0;
+    split_range(p.n, static_cast<int>(p.blocks), static_cast<int>(b), i0, i1);
+    for (std::int64_t i = i0; i < i1; i += kWeightSample)
+      work += Walk::template weight<Dim>(in, i) + kParticleWork;
+    p.prefix[b + 1] = work;
+  }
+}
+
+// The ranges of the team's threads, from the block weights (one thread runs this).
+inline void split_ranges(Pipeline& p, int team, double count_cost) {
+  p.team = team;
+  p.prefix[0] = 0;
+  for (std::int64_t b = 0; b < p.blocks; ++b) p.prefix[b + 1] += p.prefix[b];
+  split_pipelined(p.prefix, p.blocks, team, count_cost, p.bounds);
+  for (int u = 0; u <= team; ++u) {
+    std::int64_t i1;
+    split_range(p.n, static_cast<int>(p.blocks), static_cast<int>(p.bounds[u]), p.begins[u], i1);
+  }
+  for (int u = 0; u < team; ++u) p.counted[u].store(-1, std::memory_order_relaxed);
+}
+
+// Where thread t's pairs start in the output. Thread t >= 1 counts the range before its own,
+// publishes that count, and adds up the counts of all earlier ranges as they arrive. It spins
+// on them rather than blocking: each is published by a thread that started at the same time
+// and counts one range, which the split sized to end about when the fills before it need it,
+// so the waits are short (with more threads than free cores a descheduled thread makes the
+// later ones spin until it runs again; the result is the same).
+template <class Walk, int Dim, bool kUniform>
+std::int64_t pipeline_offset(Isa isa, const SearchInput& in, const Pipeline& p, int t) {
+  if (t == 0) return 0;
+  p.counted[t - 1].store(Walk::template count<Dim, kUniform>(isa, in, p.begins[t - 1], p.begins[t]),
+                         std::memory_order_release);
+  std::int64_t offset = 0;
+  for (int u = 0; u < t; ++u) {
+    std::int64_t c;
+    while ((c = p.counted[u].load(std::memory_order_acquire)) < 0) {
+    }
+    offset += c;
+  }
+  return offset;
+}
+
+// countiac += the counts of threads 1, 2, ... In index order thread u counted only from its
+// first particle on (every partner comes after the particle); in cell order (`everywhere`) it
+// may have counted any particle. A worksharing loop of the calling team.
+inline void sum_counts(int* countiac, const Pipeline& p, bool everywhere) {
+#pragma omp for schedule(static)
+  for (std::int64_t i = 0; i < p.n; ++i) {
+    int sum = countiac[i];
+    for (int u = 1; u < p.team && (everywhere || p.begins[u] <= i); ++u)
+      sum += p.priv[static_cast<std::size_t>(u - 1) * p.n + i];
+    countiac[i] = sum;
+  }
+}
+
+// Pipelined over contiguous ranges of particles (see work_split.hpp): thread 0 fills the first
+// range right away; thread t counts range t-1, waits for the counts of the ranges before it,
+// and fills range t at the offset they give. Each thread adds its pairs to its own part of
+// countiac (thread 0 to countiac itself), summed at the end.
+template <class Walk, int Dim, KernelType Kind, bool kUniform, bool kKernel>
+std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const SearchOutput& out,
+                              int* countiac, int threads, const std::int32_t* perm,
+                              std::int32_t* rows, SearchScratch& scratch) {
+  using Writer = WriteSink<Dim, Kind, kUniform, kKernel, Walk::kRuns>;
+  const Isa isa = active_isa();
+  const bool stream = n >= kStreamingStoresMin;
+  Pipeline p = prepare(n, threads, scratch);
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = thread_index();
+    weigh_blocks<Walk, Dim>(in, p);
+#pragma omp single
+    split_ranges(p, team_size(), kCountCost[Dim - 1]);
+    const std::int64_t begin = p.begins[t], stop = p.begins[t + 1];
+    const std::int64_t offset = pipeline_offset<Walk, Dim, kUniform>(isa, in, p, t);
+    int* counts = t == 0 ? countiac : p.priv + static_cast<std::size_t>(t - 1) * n;
+    if (t > 0) std::fill(counts + (perm != nullptr ? 0 : begin), counts + n, 0);
+    Writer sink(in, out, counts, offset, stream, perm);
+    sink.rows = rows;
+    Walk::template scan<Dim, kUniform>(isa, in, begin, stop, sink);
+    sink.finish();
+    p.filled[t] = sink.k;
+#pragma omp barrier
+    sum_counts(countiac, p, perm != nullptr);
+  }
+  return p.filled[p.team - 1];
+}
+
+template <class Walk, int Dim, KernelType Kind, bool kUniform, bool kKernel>
+std::int64_t search(const SearchInput& in, std::int64_t n, const SearchOutput& out, int* countiac,
+                    const SearchOptions& o, SearchScratch& scratch) {
+  const int threads = o.threads;
+  if (threads > 1 && n >= kParallelSearchMin)
+    return pipelined_search<Walk, Dim, Kind, kUniform, kKernel>(in, n, out, countiac, threads,
+                                                                o.perm, o.rows, scratch);
+  WriteSink<Dim, Kind, kUniform, kKernel, Walk::kRuns> sink(in, out, countiac, 0,
+                                                            n >= kStreamingStoresMin, o.perm);
+  sink.rows = o.rows;
+  Walk::template scan<Dim, kUniform>(active_isa(), in, 0, n, sink);
+  sink.finish();
+  return sink.k;
+}
+
+template <class Walk, int Dim, KernelType Kind>
+std::int64_t search_values(const SearchInput& in, std::int64_t n, const SearchOutput& out,
+                           int* countiac, const SearchOptions& o, SearchScratch& scratch) {
+  return o.uniform ? search<Walk, Dim, Kind, true, true>(in, n, out, countiac, o, scratch)
+                   : search<Walk, Dim, Kind, false, true>(in, n, out, countiac, o, scratch);
+}
+
+/// The search with the kernel of options.kind; in pairs-only mode the kernel plays no part
+/// (its support radius is in in.filter), so one instantiation serves all three.
+template <class Walk, int Dim>
+std::int64_t search_with_kernel(const SearchInput& in, std::int64_t n, const SearchOutput& out,
+                                int* countiac, const SearchOptions& o, SearchScratch& scratch) {
+  constexpr KernelType kAny = KernelType::kCubicSpline;
+  if (o.pairs_only) {
+    return o.uniform ? search<Walk, Dim, kAny, true, false>(in, n, out, countiac, o, scratch)
+                     : search<Walk, Dim, kAny, false, false>(in, n, out, countiac, o, scratch);
+  }
+  switch (o.kind) {
+    case KernelType::kCubicSpline:
+      return search_values<Walk, Dim, KernelType::kCubicSpline>(in, n, out, countiac, o, scratch);
+    case KernelType::kGaussian:
+      return search_values<Walk, Dim, KernelType::kGaussian>(in, n, out, countiac, o, scratch);
+    case KernelType::kQuinticSpline:
+      break;
+  }
+  return search_values<Walk, Dim, KernelType::kQuinticSpline>(in, n, out, countiac, o, scratch);
+}
+
+}  // namespace bgrid::detail::driver
+
+#endif  // BGRID_SRC_SEARCH_DRIVER_HPP
