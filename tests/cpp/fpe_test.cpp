@@ -185,11 +185,21 @@ int check(const PointSet& s, const std::string& what, bool want_kernel = true) {
           finder.set_pairs_only(!with_kernel);
           const int div[3] = {divisions, divisions, divisions};
           finder.set_divisions(s.dim, div);
+          const std::string where = what + ", skf " + std::to_string(skf) + ", isa " +
+                                    std::to_string(isa) + ", threads " + std::to_string(threads) +
+                                    ", divisions " + std::to_string(divisions) +
+                                    (with_kernel ? "" : ", pairs only");
           const PairListData got = bgrid_test::run_finder(finder, s, skf, want.niac, with_kernel);
-          expect_same_pairs(want, got,
-                            what + ", skf " + std::to_string(skf) + ", isa " + std::to_string(isa) +
-                                ", threads " + std::to_string(threads) + ", divisions " +
-                                std::to_string(divisions) + (with_kernel ? "" : ", pairs only"));
+          expect_same_pairs(want, got, where);
+          // Any order with automatic divisions is the run search (run_grid.hpp), under the
+          // same traps.
+          if (divisions != 0) continue;
+          finder.set_order(bgrid::PairFinder::Order::kAny);
+          expect_same_pairs(
+              want,
+              bgrid_test::sorted_into_canonical_order(
+                  bgrid_test::run_finder(finder, s, skf, want.niac, with_kernel), s.dim),
+              where + ", any order");
         }
       }
     }

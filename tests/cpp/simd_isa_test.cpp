@@ -29,9 +29,14 @@ void expect_all_isas_agree(const PointSet& s, const std::string& what) {
       for (int threads : {1, 2}) {
         bgrid::PairFinder finder;
         finder.set_threads(threads);
-        expect_same_pairs(want, bgrid_test::run_finder(finder, s, skf, want.niac),
-                          what + ", skf " + std::to_string(skf) + ", isa " + std::to_string(isa) +
-                              ", threads " + std::to_string(threads));
+        const std::string where = what + ", skf " + std::to_string(skf) + ", isa " +
+                                  std::to_string(isa) + ", threads " + std::to_string(threads);
+        expect_same_pairs(want, bgrid_test::run_finder(finder, s, skf, want.niac), where);
+        finder.set_order(bgrid::PairFinder::Order::kAny);
+        expect_same_pairs(want,
+                          bgrid_test::sorted_into_canonical_order(
+                              bgrid_test::run_finder(finder, s, skf, want.niac), s.dim),
+                          where + ", any order");
       }
     }
   }

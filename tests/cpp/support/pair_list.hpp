@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
+#include <numeric>
 #include <random>
 #include <string>
 #include <vector>
@@ -108,6 +110,28 @@ inline PairListData run_finder(bgrid::PairFinder& finder, const PointSet& s, int
     if (with_kernel) {
       out.w.resize(out.niac);
       out.dwdx.resize(static_cast<std::size_t>(out.niac) * s.dim);
+    }
+  }
+  return out;
+}
+
+/// A pair list of any order put into canonical order (by pair_i, then pair_j), each pair with its
+/// own w and dwdx, so that expect_same_pairs can compare it with a canonical list. Pairs with
+/// pair_i >= pair_j, or twice, stay as they are and fail that comparison.
+inline PairListData sorted_into_canonical_order(const PairListData& any, int dim) {
+  std::vector<int> order(any.niac);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return any.pair_i[a] != any.pair_i[b] ? any.pair_i[a] < any.pair_i[b]
+                                          : any.pair_j[a] < any.pair_j[b];
+  });
+  PairListData out = any;
+  for (int k = 0; k < any.niac; ++k) {
+    out.pair_i[k] = any.pair_i[order[k]];
+    out.pair_j[k] = any.pair_j[order[k]];
+    if (!any.w.empty()) {
+      out.w[k] = any.w[order[k]];
+      for (int d = 0; d < dim; ++d) out.dwdx[k * dim + d] = any.dwdx[order[k] * dim + d];
     }
   }
   return out;
