@@ -266,6 +266,7 @@ struct PairFinder::Impl {
         uniform ? detail::sqrt_threshold(detail::support_radius(scale, p.h[0])) : 0.0;
     in.h0 = p.h[0];
     in.run_cell = runs.sorted_cell.data();
+    in.run_perm = runs.perm.data();
     in.start = runs.start.data();
     in.row = Dim >= 2 ? runs.stride[1] : 0;
     in.plane = Dim >= 3 ? runs.stride[2] : 0;
@@ -280,7 +281,6 @@ struct PairFinder::Impl {
     options.uniform = uniform;
     options.pairs_only = pairs_only;
     options.threads = threads;
-    options.perm = runs.perm.data();
     const std::int64_t total = detail::search_runs<Dim>(in, n, so, counts, options, search_scratch);
     detail::scatter_counts(counts, runs.perm.data(), n, parts, out.countiac);
     return finish(total, out);

@@ -25,10 +25,11 @@ struct SearchInput {
   const std::int64_t* pos = nullptr;    // per particle: its position in its own outer list
   const std::int64_t* end = nullptr;    // per cell: one past the end of its outer list
   // The run search instead (run_grid.hpp): the coordinates in cell order, one array per axis
-  // (in.filter.h is then in cell order too), each particle's cell, the first particle of each
-  // cell, and the strides of the cell rows and planes.
+  // (in.filter.h is then in cell order too), each particle's cell and caller's index, the first
+  // particle of each cell, and the strides of the cell rows and planes.
   const double* axis[3] = {nullptr, nullptr, nullptr};
   const std::int32_t* run_cell = nullptr;
+  const std::int32_t* run_perm = nullptr;  // per particle: the caller's index
   const std::int64_t* start = nullptr;
   std::int64_t row = 0, plane = 0;
 };
@@ -147,34 +148,6 @@ std::int64_t count_pairs(Isa isa, const SearchInput& in, std::int64_t i0, std::i
   return count_generic<Dim, kUniform>(in, i0, i1);
 }
 
-#if BGRID_X86_SIMD
-/// WriteSink::renumber with `turn`, eight pairs at a time, for the pairs [0, mw - mw % 8) of a
-/// batch; returns how many it did. It stores whole vectors: the kernels load dx as vectors, and
-/// scalar stores just before would defeat store-to-load forwarding.
-template <int Dim>
-BGRID_TARGET_AVX512 inline int turn_pairs_avx512(const std::int32_t* perm, Batch<Dim>& b, int mw) {
-  const __m256i one = _mm256_set1_epi32(1);
-  const __m512d zero = _mm512_setzero_pd();
-  int e = 0;
-  for (; e + 8 <= mw; e += 8) {
-    __m256i* pi = reinterpret_cast<__m256i*>(b.i + e);
-    __m256i* pj = reinterpret_cast<__m256i*>(b.j + e);
-    const __m256i a =
-        _mm256_i32gather_epi32(perm, _mm256_sub_epi32(_mm256_loadu_si256(pi), one), 4);
-    const __m256i c =
-        _mm256_i32gather_epi32(perm, _mm256_sub_epi32(_mm256_loadu_si256(pj), one), 4);
-    const __mmask8 swap = _mm256_cmpgt_epi32_mask(a, c);
-    _mm256_storeu_si256(pi, _mm256_add_epi32(_mm256_min_epi32(a, c), one));
-    _mm256_storeu_si256(pj, _mm256_add_epi32(_mm256_max_epi32(a, c), one));
-    for (int d = 0; d < Dim; ++d) {
-      const __m512d v = _mm512_loadu_pd(b.dx[d] + e);
-      _mm512_storeu_pd(b.dx[d] + e, _mm512_mask_sub_pd(v, swap, zero, v));
-    }
-  }
-  return e;
-}
-#endif
-
 /**
  * A sink takes the batches (flush<I>()) and, after each particle i, the number of its pairs
  * (row()); counting a row at once, rather than once per pair, avoids a chain of increments of
@@ -186,10 +159,7 @@ BGRID_TARGET_AVX512 inline int turn_pairs_avx512(const std::int32_t* perm, Batch
  * number, and the pair list receives the caller's indices perm[.] + 1.
  *
  * kRuns is the sink of the run search (run_search.hpp), which counts the partners j in countiac
- * itself, and whose pairs may come with either particle first: a pair whose first particle has
- * the larger caller's index is turned round: its indices swap and
- * dx becomes 0 - dx, which is x_i - x_j to the bit (a - b = -(b - a) exactly, and where a = b,
- * 0 - (+0) is +0 like a - b, where a sign flip would give -0).
+ * itself and hands over its pairs in the caller's indices already.
  */
 template <int Dim, KernelType Kind, bool kUniform, bool kKernel, bool kRuns = false>
 struct WriteSink {
@@ -221,31 +191,10 @@ struct WriteSink {
   }
 
   // The caller's indices of the first mw pairs of a batch in new numbers.
-  template <Isa I>
   inline void renumber(Batch<Dim>& b, int mw) const {
-    if constexpr (!kRuns) {
-      for (int e = 0; e < mw; ++e) {
-        b.i[e] = perm[b.i[e] - 1] + 1;
-        b.j[e] = perm[b.j[e] - 1] + 1;
-      }
-      return;
-    }
-    int e = 0;
-#if BGRID_X86_SIMD
-    // Eight pairs at a time, with whole-vector stores: the kernels load dx as vectors, and
-    // scalar stores just before would defeat store-to-load forwarding.
-    if constexpr (I == Isa::kAvx512) e = turn_pairs_avx512<Dim>(perm, b, mw);
-#endif
-    // Selects rather than branches: in cell order either way round is common.
-    for (; e < mw; ++e) {
-      const std::int32_t a = perm[b.i[e] - 1], c = perm[b.j[e] - 1];
-      const bool swap = a > c;
-      b.i[e] = (swap ? c : a) + 1;
-      b.j[e] = (swap ? a : c) + 1;
-      for (int d = 0; d < Dim; ++d) {
-        const double v = b.dx[d][e];
-        b.dx[d][e] = swap ? 0.0 - v : v;
-      }
+    for (int e = 0; e < mw; ++e) {
+      b.i[e] = perm[b.i[e] - 1] + 1;
+      b.j[e] = perm[b.j[e] - 1] + 1;
     }
   }
 
@@ -258,7 +207,7 @@ struct WriteSink {
     if (countiac != nullptr && !kRuns) {
       for (int e = 0; e < b.m; ++e) ++countiac[b.j[e] - 1];
     }
-    if (perm != nullptr) renumber<I>(b, mw);
+    if (perm != nullptr) renumber(b, mw);
     // Nothing to write (the capacity is used up, or the caller passed no arrays because it only
     // counts): the arrays may be null, and memcpy does not take a null pointer even for 0 bytes.
     if (mw > 0 && stream) {

@@ -56,7 +56,8 @@ std::int64_t search_pairs(const SearchInput& in, std::int64_t n, const SearchOut
 /**
  * The same on a run grid (run_grid.hpp; the run fields of `in`), in any order: each pair once,
  * pair_i < pair_j, every value as search_pairs computes it; the order of the pairs depends on the
- * thread count. options.perm must be the grid's; countiac is counted by its numbers.
+ * thread count. options.perm must be null: countiac is counted by the grid's numbers
+ * (in.run_perm gives the caller's).
  *
  * May throw std::bad_alloc (the scratch space grows).
  */

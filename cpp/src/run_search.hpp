@@ -1,7 +1,11 @@
 // The hot loop of the any-order search on a run grid (run_grid.hpp): for each particle a, in
 // cell order, the candidates of its half stencil, as runs of consecutive particles, tested with
 // plain vector loads from the per-axis copies. Each pair is tested once, from the particle with
-// the smaller new number, and the accepted ones go to a sink as in pair_search.hpp.
+// the smaller new number; the test counts the partners in countiac (by new number) and hands
+// the accepted pairs to a sink as in pair_search.hpp, already in the caller's indices with
+// pair_i < pair_j: a pair whose first particle has the larger caller's index is turned round,
+// its indices swapped and dx made 0 - dx. That is x_i - x_j to the bit: a - b = -(b - a)
+// exactly, and where a = b, 0 - (+0) is +0 like a - b (a sign flip would give -0).
 #ifndef BGRID_SRC_RUN_SEARCH_HPP
 #define BGRID_SRC_RUN_SEARCH_HPP
 
@@ -60,9 +64,11 @@ inline void run_filter_generic(const SearchInput& in, std::int32_t a, const doub
       ok = std::sqrt(r2) < in.filter.scale * hbar;
     }
     if constexpr (kStore) {
-      b.i[m] = a + 1;
-      b.j[m] = static_cast<std::int32_t>(p + 1);
-      for (int d = 0; d < Dim; ++d) b.dx[d][m] = dx[d];
+      const std::int32_t ia = in.run_perm[a], ip = in.run_perm[p];
+      const bool swap = ia > ip;
+      b.i[m] = (swap ? ip : ia) + 1;
+      b.j[m] = (swap ? ia : ip) + 1;
+      for (int d = 0; d < Dim; ++d) b.dx[d][m] = swap ? 0.0 - dx[d] : dx[d];
       b.r2[m] = r2;
       if constexpr (!kUniform) b.hbar[m] = hbar;
       counts[p] += ok ? 1 : 0;
@@ -85,8 +91,10 @@ BGRID_TARGET_AVX2 inline void run_filter_avx2(const SearchInput& in, std::int32_
   const __m256d threshold = _mm256_set1_pd(in.filter.threshold);
   const __m256d vha = _mm256_set1_pd(ha), half = _mm256_set1_pd(0.5);
   const __m256d scale = _mm256_set1_pd(in.filter.scale);
-  const __m128i vi = _mm_set1_epi32(a + 1), lane = _mm_set_epi32(3, 2, 1, 0);
+  const __m128i va_id = _mm_set1_epi32(in.run_perm[a]), one = _mm_set1_epi32(1);
+  const __m128i lane = _mm_set_epi32(3, 2, 1, 0);
   const __m256i lane64 = _mm256_set_epi64x(3, 2, 1, 0);
+  const __m256d zero = _mm256_setzero_pd();
   int m = b.m;
   for (; p < stop; p += 4) {
     const std::int64_t left = stop - p;
@@ -118,15 +126,23 @@ BGRID_TARGET_AVX2 inline void run_filter_avx2(const SearchInput& in, std::int32_
                                       _mm256_setr_epi32(0, 2, 4, 6, 0, 0, 0, 0)));
       _mm_maskstore_epi32(counts + p, accepted,
                           _mm_sub_epi32(_mm_maskload_epi32(counts + p, accepted), accepted));
-      const __m128i j = _mm_add_epi32(_mm_set1_epi32(static_cast<int>(p + 1)), lane);
-      _mm_storeu_si128(
-          reinterpret_cast<__m128i*>(b.j + m),
-          _mm_shuffle_epi8(j, _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress[mask]))));
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(b.i + m), vi);
+      // The caller's indices, and the pairs whose first particle has the larger one turned.
+      const __m128i live32 =
+          _mm_cmpgt_epi32(_mm_set1_epi32(static_cast<int>(std::min<std::int64_t>(left, 4))), lane);
+      const __m128i id = _mm_maskload_epi32(in.run_perm + p, live32);
+      const __m128i swap = _mm_cmpgt_epi32(va_id, id);
+      const __m256d swap64 = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(swap));
+      const __m128i pack = _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress[mask]));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(b.i + m),
+                       _mm_shuffle_epi8(_mm_add_epi32(_mm_min_epi32(va_id, id), one), pack));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(b.j + m),
+                       _mm_shuffle_epi8(_mm_add_epi32(_mm_max_epi32(va_id, id), one), pack));
       const __m256i perm = _mm256_load_si256(reinterpret_cast<const __m256i*>(kCompress64[mask]));
-      for (int k = 0; k < Dim; ++k)
+      for (int k = 0; k < Dim; ++k) {
+        const __m256d dk = _mm256_blendv_pd(d[k], _mm256_sub_pd(zero, d[k]), swap64);
         _mm256_storeu_ps(reinterpret_cast<float*>(b.dx[k] + m),
-                         _mm256_permutevar8x32_ps(_mm256_castpd_ps(d[k]), perm));
+                         _mm256_permutevar8x32_ps(_mm256_castpd_ps(dk), perm));
+      }
       _mm256_storeu_ps(reinterpret_cast<float*>(b.r2 + m),
                        _mm256_permutevar8x32_ps(_mm256_castpd_ps(r2), perm));
       if constexpr (!kUniform)
@@ -149,7 +165,8 @@ BGRID_TARGET_AVX512 inline void run_filter_avx512(const SearchInput& in, std::in
   const __m512d threshold = _mm512_set1_pd(in.filter.threshold);
   const __m512d vha = _mm512_set1_pd(ha), half = _mm512_set1_pd(0.5);
   const __m512d scale = _mm512_set1_pd(in.filter.scale);
-  const __m256i vi = _mm256_set1_epi32(a + 1), lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i va_id = _mm256_set1_epi32(in.run_perm[a]), one = _mm256_set1_epi32(1);
+  const __m512d zero = _mm512_setzero_pd();
   int m = b.m;
   for (; p < stop; p += 8) {
     const std::int64_t left = stop - p;
@@ -173,11 +190,18 @@ BGRID_TARGET_AVX512 inline void run_filter_avx512(const SearchInput& in, std::in
       // The partners' countiac: +1 in the accepted lanes, which alone are read and written.
       const __m256i c = _mm256_maskz_loadu_epi32(ok, counts + p);
       _mm256_mask_storeu_epi32(counts + p, ok, _mm256_add_epi32(c, _mm256_set1_epi32(1)));
-      const __m256i j = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(p + 1)), lane);
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.j + m), _mm256_maskz_compress_epi32(ok, j));
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(b.i + m), vi);
+      // The caller's indices, and the pairs whose first particle has the larger one turned.
+      const __m256i id = _mm256_mask_loadu_epi32(va_id, live, in.run_perm + p);
+      const __mmask8 swap = _mm256_cmpgt_epi32_mask(va_id, id);
+      _mm256_storeu_si256(
+          reinterpret_cast<__m256i*>(b.i + m),
+          _mm256_maskz_compress_epi32(ok, _mm256_add_epi32(_mm256_min_epi32(va_id, id), one)));
+      _mm256_storeu_si256(
+          reinterpret_cast<__m256i*>(b.j + m),
+          _mm256_maskz_compress_epi32(ok, _mm256_add_epi32(_mm256_max_epi32(va_id, id), one)));
       for (int k = 0; k < Dim; ++k)
-        _mm512_storeu_pd(b.dx[k] + m, _mm512_maskz_compress_pd(ok, d[k]));
+        _mm512_storeu_pd(b.dx[k] + m,
+                         _mm512_maskz_compress_pd(ok, _mm512_mask_sub_pd(d[k], swap, zero, d[k])));
       _mm512_storeu_pd(b.r2 + m, _mm512_maskz_compress_pd(ok, r2));
       if constexpr (!kUniform) _mm512_storeu_pd(b.hbar + m, _mm512_maskz_compress_pd(ok, hbar));
     }
