@@ -94,6 +94,7 @@ struct Config {
   int threads = 1;
   int divisions[3] = {0, 0, 0};  // all 0: automatic
   bool pairs_only = false;
+  bool any_order = false;    // BGRID_ORDER_ANY: the list is sorted before the comparison
   bool null_kernel = false;  // pass NULL w and dwdx (pairs-only mode only)
   int slack = 0;             // capacity beyond the pairs needed
 
@@ -105,6 +106,7 @@ struct Config {
       for (int d = 0; d < dim; ++d) s += format(d == 0 ? "%d" : "x%d", divisions[d]);
     }
     if (pairs_only) s += null_kernel ? ", pairs only (w, dwdx NULL)" : ", pairs only";
+    if (any_order) s += ", any order";
     return s + format(", capacity niac+%d", slack);
   }
 };
@@ -141,6 +143,7 @@ Config draw_config(Rng& rng, int dim, int n) {
   }
   c.pairs_only = rng.chance(0.3);
   c.null_kernel = c.pairs_only && rng.chance(0.5);
+  c.any_order = rng.chance(0.3);
   c.slack = rng.chance(0.5) ? 0 : static_cast<int>(rng.integer(1, 100));
   return c;
 }
@@ -240,6 +243,27 @@ struct Outputs {
 };
 
 /// The first difference between the oracle's list and the finder's, or "".
+// A list of any order put into canonical order in place, each pair with its own w and dwdx
+// (when the call wrote them); only the first niac entries move, the guards stay.
+void sort_into_canonical_order(Outputs& out, bool kernel) {
+  if (out.niac <= 0 || out.pi_ptr == nullptr) return;
+  std::vector<int> order(out.niac);
+  for (int k = 0; k < out.niac; ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return out.pi[a] != out.pi[b] ? out.pi[a] < out.pi[b] : out.pj[a] < out.pj[b];
+  });
+  const Outputs was = out;
+  for (int k = 0; k < out.niac; ++k) {
+    out.pi[k] = was.pi[order[k]];
+    out.pj[k] = was.pj[order[k]];
+    if (!kernel) continue;
+    out.w[k] = was.w[order[k]];
+    for (int d = 0; d < out.dim; ++d)
+      out.dwdx[static_cast<std::size_t>(k) * out.dim + d] =
+          was.dwdx[static_cast<std::size_t>(order[k]) * out.dim + d];
+  }
+}
+
 std::string compare(const PairListData& want, const Outputs& got, bool kernel) {
   if (got.niac != want.niac) return format("niac = %d, want %d", got.niac, want.niac);
   for (int k = 0; k < want.niac; ++k) {
@@ -405,6 +429,8 @@ class CaseRun {
     }
     if (bgrid_set_pairs_only(finder_, c.pairs_only ? 1 : 0) != BGRID_OK)
       fail("bgrid_set_pairs_only failed");
+    if (bgrid_set_order(finder_, c.any_order ? BGRID_ORDER_ANY : BGRID_ORDER_CANONICAL) != BGRID_OK)
+      fail("bgrid_set_order failed");
   }
   void apply(const Config& c) { apply(c, dim_); }
 
@@ -416,6 +442,7 @@ class CaseRun {
     if (status != BGRID_OK) return fail(status_text(status, finder_));
     if (std::strcmp(bgrid_last_error(finder_), "") != 0)
       return fail(format("bgrid_last_error after a success is \"%s\"", bgrid_last_error(finder_)));
+    if (c.any_order) sort_into_canonical_order(out, !c.pairs_only);
     if (std::string d = compare(want, out, !c.pairs_only); !d.empty()) return fail(d);
     if (std::string d = out.guards(); !d.empty()) return fail(d);
     if (c.pairs_only && !c.null_kernel) {
