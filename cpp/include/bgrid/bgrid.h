@@ -117,6 +117,10 @@ int bgrid_set_pairs_only(bgrid_finder* finder, int on);
  * A caller's sums over the pairs then run in another order, so its results differ in the last
  * bits from a canonical run; they are no longer byte-identical to the legacy code's.
  *
+ * With automatic divisions, BGRID_ORDER_ANY searches cells one support radius wide instead of
+ * the bounding grid (bgrid_divisions_used reports them), unless those would outnumber
+ * 4n + 65536 (far outliers); requested divisions keep the bounding grid in both orders.
+ *
  * @param order  BGRID_ORDER_CANONICAL (0) or BGRID_ORDER_ANY (1)
  * @return BGRID_OK or BGRID_ERROR_INVALID_ARGUMENT (finder NULL or another order; the setting
  *         is then unchanged).

@@ -141,6 +141,9 @@ class PairFinder {
    * kAny writes the same pairs (each once, pair_i < pair_j), with the same bits of w and dwdx
    * and the same countiac, in an order of the finder's choosing that may change with the thread
    * count: a user's sums over pairs then run in another order and differ in the last bits.
+   * With automatic divisions, kAny searches cells one support radius wide instead of the
+   * bounding grid (divisions_used() reports them), unless those would outnumber 4n + 65536
+   * (far outliers); requested divisions keep the bounding grid in both orders.
    */
   enum class Order { kCanonical = 0, kAny = 1 };
 
