@@ -16,10 +16,12 @@
 # shared one the CPU time is what still compares the searches. The times to an error use it.
 #
 #   CONV_NS            n of the bgrid runs, whole runs to t = 0.5 s ("20 30 40 60 80 120")
-#   CONV_NS_LINKLIST   n of the link_list whole runs ("20 30 40 60 80")
-#   CONV_NS_DIRECT     n of the direct_find whole runs ("20 30 40")
-#   CONV_PROJ_LINKLIST n where link_list is timed on a short run and projected ("120")
-#   CONV_PROJ_DIRECT   n where direct_find is timed on a short run and projected ("60 80 120")
+#   CONV_NS_LINKLIST   n of the link_list whole runs ("20 30 40 60 80 120")
+#   CONV_NS_DIRECT     n of the direct_find whole runs ("20 30 40 60")
+#   CONV_PROJ_LINKLIST n where link_list is timed on a short run and projected ("120", beside its
+#                      whole run there, to check the projection)
+#   CONV_PROJ_DIRECT   n where direct_find is timed on a short run and projected ("60 80 120";
+#                      60 beside its whole run)
 #   CONV_PROJ_BGRID    n where bgrid is projected too, to check the projection against its whole
 #                      runs ("20 40 80")
 #   CONV_PROJ_STEPS    steps of a short run (200)
@@ -53,8 +55,8 @@ bin=$build/tests/accuracy
 work=${CONV_WORK:-$(mktemp -d)}
 mkdir -p "$work"
 CONV_NS=${CONV_NS-20 30 40 60 80 120}
-CONV_NS_LINKLIST=${CONV_NS_LINKLIST-20 30 40 60 80}
-CONV_NS_DIRECT=${CONV_NS_DIRECT-20 30 40}
+CONV_NS_LINKLIST=${CONV_NS_LINKLIST-20 30 40 60 80 120}
+CONV_NS_DIRECT=${CONV_NS_DIRECT-20 30 40 60}
 CONV_PROJ_LINKLIST=${CONV_PROJ_LINKLIST-120}
 CONV_PROJ_DIRECT=${CONV_PROJ_DIRECT-60 80 120}
 CONV_PROJ_BGRID=${CONV_PROJ_BGRID-20 40 80}
