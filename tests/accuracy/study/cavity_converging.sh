@@ -181,14 +181,17 @@ for n in $CONV_PROJ_LINKLIST; do projected linklist "$n"; done
 for n in $CONV_PROJ_BGRID; do projected bgrid "$n"; done
 
 # "same" of the whole runs that came before the direct_find run at their n (a later call, in the
-# same CONV_WORK, may add the direct_find run): compared now, from the files kept in CONV_WORK.
+# same CONV_WORK, may add the direct_find run): compared now, from the files kept in CONV_WORK,
+# against a direct_find run only once its whole run is in the table (one still running, or one
+# that stopped, has files of an earlier step).
 marks=
 for d in "$work"/bgrid_* "$work"/linklist_*; do
   m=${d##*/}
   n=${m#*_}
   m=${m%%_*}
   case $n in *[!0-9]* | '') continue ;; esac
-  if [ -f "$d/f_xv.dat" ] && [ -f "$work/direct_$n/f_xv.dat" ]; then
+  whole=$(awk -v n="$n" '$1 == "direct" && $2 == n && $18 == "no"' "$table")
+  if [ -n "$whole" ] && [ -f "$d/f_xv.dat" ] && [ -f "$work/direct_$n/f_xv.dat" ]; then
     if cmp -s "$work/direct_$n/f_xv.dat" "$d/f_xv.dat" &&
       cmp -s "$work/direct_$n/f_state.dat" "$d/f_state.dat"; then
       marks="$marks $m:$n:yes"
