@@ -39,7 +39,7 @@ plot "cavity.dat" using (selc("direct") ? $2 : 1/0):12 with linespoints pt 4 tit
      "" using (selc("linklist") ? $2 : 1/0):12 with linespoints pt 6 title "book, link_list", \
      "" using (selc("bgrid") ? $2 : 1/0):12 with linespoints pt 7 ps 0.6 title "book, bgrid", \
      "cavity_converging.dat" using (selp("bgrid", "no") ? $2 : 1/0):13 with linespoints pt 5 lw 2 title "converging scene", \
-     [20:80] 0.68/x**0.73 title "slope -0.73" dt 2 lc rgb "gray"
+     [20:120] 0.55/x**0.66 title "slope -0.66" dt 2 lc rgb "gray"
 set xlabel "time of the run (s; converging scene: CPU time, one thread)"
 set key bottom left
 plot "cavity.dat" using (selc("direct") ? $5 : 1/0):12 with linespoints pt 4 title "book, direct_find", \
