@@ -72,13 +72,15 @@ void build_run_grid(const double* x, const double* h, std::int64_t n, const Boun
     split_range(n, team, part, j0, j1);
     std::int32_t* mine = counts + static_cast<std::size_t>(part) * cells;
     std::memset(mine, 0, sizeof(std::int32_t) * cells);
+    // The cells first, in a loop of their own that the compiler vectorises; the counts after.
     for (std::int64_t j = j0; j < j1; ++j) {
-      std::int64_t c = 0;
+      std::int32_t c = 0;
       for (int d = 0; d < Dim; ++d)
-        c += (cell_of(x[j * Dim + d], lo[d], inv[d], last[d]) + 1) * stride[d];
-      cell[j] = static_cast<std::int32_t>(c);
-      ++mine[c];
+        c += (cell_of(x[j * Dim + d], lo[d], inv[d], last[d]) + 1) *
+             static_cast<std::int32_t>(stride[d]);
+      cell[j] = c;
     }
+    for (std::int64_t j = j0; j < j1; ++j) ++mine[cell[j]];
 #pragma omp barrier
     // The cursors: part p's particles of cell c follow those of the parts before it, so that
     // every cell keeps the caller's order (a stable sort).
@@ -97,10 +99,13 @@ void build_run_grid(const double* x, const double* h, std::int64_t n, const Boun
       start[cells] = at;
     }
     for (std::int64_t j = j0; j < j1; ++j) {
-      const std::int32_t k = mine[cell[j]]++;
+      const std::int32_t c = cell[j];
+      const std::int32_t k = mine[c]++;
       perm[k] = static_cast<std::int32_t>(j);
-      sorted_cell[k] = cell[j];
+      sorted_cell[k] = c;
     }
+    // The coordinates are gathered rather than scattered with the particles: for a shuffled
+    // input that is one random read per particle instead of Dim + 1 random writes.
 #pragma omp barrier
 #pragma omp for schedule(static)
     for (std::int64_t a = 0; a < n; ++a) {
