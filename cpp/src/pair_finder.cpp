@@ -247,6 +247,26 @@ struct PairFinder::Impl {
                                     kernel ? out.w : nullptr, kernel ? out.dwdx : nullptr);
   }
 
+  // The caller's arrays as the search writes them.
+  static SearchOutput search_output(const PairList& out) {
+    SearchOutput so;
+    so.capacity = out.capacity;
+    so.pair_i = out.pair_i;
+    so.pair_j = out.pair_j;
+    so.w = out.w;
+    so.dwdx = out.dwdx;
+    return so;
+  }
+
+  detail::SearchOptions search_options(KernelType kind, bool uniform, int threads) const {
+    detail::SearchOptions options;
+    options.kind = kind;
+    options.uniform = uniform;
+    options.pairs_only = pairs_only;
+    options.threads = threads;
+    return options;
+  }
+
   // Any order on the run grid planned in `runs` (run_grid.hpp): the particles sorted by cell,
   // the search of their half stencils, and countiac back in the caller's numbering.
   template <int Dim>
@@ -270,17 +290,8 @@ struct PairFinder::Impl {
     in.start = runs.start.data();
     in.row = Dim >= 2 ? runs.stride[1] : 0;
     in.plane = Dim >= 3 ? runs.stride[2] : 0;
-    SearchOutput so;
-    so.capacity = out.capacity;
-    so.pair_i = out.pair_i;
-    so.pair_j = out.pair_j;
-    so.w = out.w;
-    so.dwdx = out.dwdx;
-    detail::SearchOptions options;
-    options.kind = kind;
-    options.uniform = uniform;
-    options.pairs_only = pairs_only;
-    options.threads = threads;
+    const SearchOutput so = search_output(out);
+    detail::SearchOptions options = search_options(kind, uniform, threads);
     const std::int64_t total = detail::search_runs<Dim>(in, n, so, counts, options, search_scratch);
     detail::scatter_counts(counts, runs.perm.data(), n, parts, out.countiac);
     return finish(total, out);
@@ -354,17 +365,8 @@ struct PairFinder::Impl {
     in.inner = grid.inner.data();
     in.pos = grid.pos.data();
     in.end = grid.end.data();
-    SearchOutput so;
-    so.capacity = out.capacity;
-    so.pair_i = out.pair_i;
-    so.pair_j = out.pair_j;
-    so.w = out.w;
-    so.dwdx = out.dwdx;
-    detail::SearchOptions options;
-    options.kind = kind;
-    options.uniform = uniform;
-    options.pairs_only = pairs_only;
-    options.threads = threads;
+    const SearchOutput so = search_output(out);
+    detail::SearchOptions options = search_options(kind, uniform, threads);
     options.perm = grid.cell_ordered ? grid.perm.data() : nullptr;
     std::int64_t total;
     if (grid.cell_ordered && order == Order::kCanonical) {

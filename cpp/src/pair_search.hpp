@@ -90,64 +90,6 @@ inline std::int64_t count_body(const SearchInput& in, std::int64_t i0, std::int6
   return total;
 }
 
-// One entry point per instruction set; `flatten` inlines the filter, the sink and the kernel
-// batch into it, so that all of them are compiled for that instruction set.
-template <int Dim, bool kUniform, class Sink>
-BGRID_FLATTEN void scan_generic(const SearchInput& in, std::int64_t i0, std::int64_t i1,
-                                Sink& sink) {
-  scan_body<Isa::kGeneric, Dim, kUniform>(in, i0, i1, sink);
-}
-template <int Dim, bool kUniform>
-BGRID_FLATTEN std::int64_t count_generic(const SearchInput& in, std::int64_t i0, std::int64_t i1) {
-  return count_body<Isa::kGeneric, Dim, kUniform>(in, i0, i1);
-}
-
-#if BGRID_X86_SIMD
-template <int Dim, bool kUniform, class Sink>
-BGRID_FLATTEN BGRID_TARGET_AVX2 void scan_avx2(const SearchInput& in, std::int64_t i0,
-                                               std::int64_t i1, Sink& sink) {
-  scan_body<Isa::kAvx2, Dim, kUniform>(in, i0, i1, sink);
-}
-
-template <int Dim, bool kUniform, class Sink>
-BGRID_FLATTEN BGRID_TARGET_AVX512 void scan_avx512(const SearchInput& in, std::int64_t i0,
-                                                   std::int64_t i1, Sink& sink) {
-  scan_body<Isa::kAvx512, Dim, kUniform>(in, i0, i1, sink);
-}
-template <int Dim, bool kUniform>
-BGRID_FLATTEN BGRID_TARGET_AVX2 std::int64_t count_avx2(const SearchInput& in, std::int64_t i0,
-                                                        std::int64_t i1) {
-  return count_body<Isa::kAvx2, Dim, kUniform>(in, i0, i1);
-}
-template <int Dim, bool kUniform>
-BGRID_FLATTEN BGRID_TARGET_AVX512 std::int64_t count_avx512(const SearchInput& in, std::int64_t i0,
-                                                            std::int64_t i1) {
-  return count_body<Isa::kAvx512, Dim, kUniform>(in, i0, i1);
-}
-#endif
-
-/// The search of particles [i0, i1) with the instruction set `isa`.
-template <int Dim, bool kUniform, class Sink>
-void scan_particles(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1, Sink& sink) {
-#if BGRID_X86_SIMD
-  if (isa == Isa::kAvx512) return scan_avx512<Dim, kUniform>(in, i0, i1, sink);
-  if (isa == Isa::kAvx2) return scan_avx2<Dim, kUniform>(in, i0, i1, sink);
-#endif
-  (void)isa;
-  scan_generic<Dim, kUniform>(in, i0, i1, sink);
-}
-
-/// The number of pairs of particles [i0, i1), with the instruction set `isa`.
-template <int Dim, bool kUniform>
-std::int64_t count_pairs(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1) {
-#if BGRID_X86_SIMD
-  if (isa == Isa::kAvx512) return count_avx512<Dim, kUniform>(in, i0, i1);
-  if (isa == Isa::kAvx2) return count_avx2<Dim, kUniform>(in, i0, i1);
-#endif
-  (void)isa;
-  return count_generic<Dim, kUniform>(in, i0, i1);
-}
-
 /**
  * A sink takes the batches (flush<I>()) and, after each particle i, the number of its pairs
  * (row()); counting a row at once, rather than once per pair, avoids a chain of increments of

@@ -14,13 +14,13 @@ struct OuterListWalk {
   static std::int64_t weight(const SearchInput& in, std::int64_t i) {
     return in.end[in.inner[i]] - in.pos[i] - 1;
   }
-  template <int Dim, bool kUniform>
-  static std::int64_t count(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1) {
-    return count_pairs<Dim, kUniform>(isa, in, i0, i1);
+  template <Isa I, int Dim, bool kUniform>
+  static std::int64_t count_body(const SearchInput& in, std::int64_t i0, std::int64_t i1) {
+    return detail::count_body<I, Dim, kUniform>(in, i0, i1);
   }
-  template <int Dim, bool kUniform, class Sink>
-  static void scan(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1, Sink& sink) {
-    scan_particles<Dim, kUniform>(isa, in, i0, i1, sink);
+  template <Isa I, int Dim, bool kUniform, class Sink>
+  static void scan_body(const SearchInput& in, std::int64_t i0, std::int64_t i1, Sink& sink) {
+    detail::scan_body<I, Dim, kUniform>(in, i0, i1, sink);
   }
 };
 

@@ -7,41 +7,6 @@
 namespace bgrid::detail {
 namespace {
 
-// One entry point per instruction set; `flatten` inlines the test, the sink and the kernel
-// batch into it, so that all of them are compiled for that instruction set.
-template <int Dim, bool kUniform, class Sink>
-BGRID_FLATTEN void run_scan_generic(const SearchInput& in, std::int64_t i0, std::int64_t i1,
-                                    Sink& sink) {
-  run_scan_body<Isa::kGeneric, Dim, kUniform>(in, i0, i1, sink);
-}
-template <int Dim, bool kUniform>
-BGRID_FLATTEN std::int64_t run_count_generic(const SearchInput& in, std::int64_t i0,
-                                             std::int64_t i1) {
-  return run_count_body<Isa::kGeneric, Dim, kUniform>(in, i0, i1);
-}
-#if BGRID_X86_SIMD
-template <int Dim, bool kUniform, class Sink>
-BGRID_FLATTEN BGRID_TARGET_AVX2 void run_scan_avx2(const SearchInput& in, std::int64_t i0,
-                                                   std::int64_t i1, Sink& sink) {
-  run_scan_body<Isa::kAvx2, Dim, kUniform>(in, i0, i1, sink);
-}
-template <int Dim, bool kUniform, class Sink>
-BGRID_FLATTEN BGRID_TARGET_AVX512 void run_scan_avx512(const SearchInput& in, std::int64_t i0,
-                                                       std::int64_t i1, Sink& sink) {
-  run_scan_body<Isa::kAvx512, Dim, kUniform>(in, i0, i1, sink);
-}
-template <int Dim, bool kUniform>
-BGRID_FLATTEN BGRID_TARGET_AVX2 std::int64_t run_count_avx2(const SearchInput& in, std::int64_t i0,
-                                                            std::int64_t i1) {
-  return run_count_body<Isa::kAvx2, Dim, kUniform>(in, i0, i1);
-}
-template <int Dim, bool kUniform>
-BGRID_FLATTEN BGRID_TARGET_AVX512 std::int64_t run_count_avx512(const SearchInput& in,
-                                                                std::int64_t i0, std::int64_t i1) {
-  return run_count_body<Isa::kAvx512, Dim, kUniform>(in, i0, i1);
-}
-#endif
-
 // Particle a's candidates: the runs of its half stencil. run_filter counts the partners, and the
 // pairs come with either particle first in the caller's numbering: the sink of kRuns.
 struct RunWalk {
@@ -53,23 +18,13 @@ struct RunWalk {
     for (int r = 0; r < runs; ++r) w += std::max<std::int64_t>(0, hi[r] - lo[r]);
     return w;
   }
-  template <int Dim, bool kUniform>
-  static std::int64_t count(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1) {
-#if BGRID_X86_SIMD
-    if (isa == Isa::kAvx512) return run_count_avx512<Dim, kUniform>(in, i0, i1);
-    if (isa == Isa::kAvx2) return run_count_avx2<Dim, kUniform>(in, i0, i1);
-#endif
-    (void)isa;
-    return run_count_generic<Dim, kUniform>(in, i0, i1);
+  template <Isa I, int Dim, bool kUniform>
+  static std::int64_t count_body(const SearchInput& in, std::int64_t i0, std::int64_t i1) {
+    return run_count_body<I, Dim, kUniform>(in, i0, i1);
   }
-  template <int Dim, bool kUniform, class Sink>
-  static void scan(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1, Sink& sink) {
-#if BGRID_X86_SIMD
-    if (isa == Isa::kAvx512) return run_scan_avx512<Dim, kUniform>(in, i0, i1, sink);
-    if (isa == Isa::kAvx2) return run_scan_avx2<Dim, kUniform>(in, i0, i1, sink);
-#endif
-    (void)isa;
-    run_scan_generic<Dim, kUniform>(in, i0, i1, sink);
+  template <Isa I, int Dim, bool kUniform, class Sink>
+  static void scan_body(const SearchInput& in, std::int64_t i0, std::int64_t i1, Sink& sink) {
+    run_scan_body<I, Dim, kUniform>(in, i0, i1, sink);
   }
 };
 

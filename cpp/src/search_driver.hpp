@@ -4,9 +4,10 @@
 // of particles, one per thread (the split is in work_split.hpp), and the dispatch to the
 // (dimension, kernel, h form, output) instantiation of the hot loop.
 //
-// A Walk provides weight<Dim>(in, i) (the candidates of particle i, for the split), count<Dim,
-// kUniform>(isa, in, i0, i1) (the pairs of a range, nothing written), scan<Dim, kUniform>(isa,
-// in, i0, i1, sink) (the pairs of a range, to a WriteSink) and kRuns (the WriteSink's).
+// A Walk provides weight<Dim>(in, i) (the candidates of particle i, for the split),
+// count_body<I, Dim, kUniform>(in, i0, i1) (the pairs of a range, nothing written),
+// scan_body<I, Dim, kUniform>(in, i0, i1, sink) (the pairs of a range, to a WriteSink), both for
+// the instruction set I, and kRuns (the WriteSink's).
 #ifndef BGRID_SRC_SEARCH_DRIVER_HPP
 #define BGRID_SRC_SEARCH_DRIVER_HPP
 
@@ -19,6 +20,62 @@
 #include "work_split.hpp"
 
 namespace bgrid::detail::driver {
+
+// One entry point per instruction set; `flatten` inlines the walk's loop, the sink and the
+// kernel batch into it, so that all of them are compiled for that instruction set.
+template <class Walk, int Dim, bool kUniform, class Sink>
+BGRID_FLATTEN void scan_generic(const SearchInput& in, std::int64_t i0, std::int64_t i1,
+                                Sink& sink) {
+  Walk::template scan_body<Isa::kGeneric, Dim, kUniform>(in, i0, i1, sink);
+}
+template <class Walk, int Dim, bool kUniform>
+BGRID_FLATTEN std::int64_t count_generic(const SearchInput& in, std::int64_t i0, std::int64_t i1) {
+  return Walk::template count_body<Isa::kGeneric, Dim, kUniform>(in, i0, i1);
+}
+#if BGRID_X86_SIMD
+template <class Walk, int Dim, bool kUniform, class Sink>
+BGRID_FLATTEN BGRID_TARGET_AVX2 void scan_avx2(const SearchInput& in, std::int64_t i0,
+                                               std::int64_t i1, Sink& sink) {
+  Walk::template scan_body<Isa::kAvx2, Dim, kUniform>(in, i0, i1, sink);
+}
+template <class Walk, int Dim, bool kUniform, class Sink>
+BGRID_FLATTEN BGRID_TARGET_AVX512 void scan_avx512(const SearchInput& in, std::int64_t i0,
+                                                   std::int64_t i1, Sink& sink) {
+  Walk::template scan_body<Isa::kAvx512, Dim, kUniform>(in, i0, i1, sink);
+}
+template <class Walk, int Dim, bool kUniform>
+BGRID_FLATTEN BGRID_TARGET_AVX2 std::int64_t count_avx2(const SearchInput& in, std::int64_t i0,
+                                                        std::int64_t i1) {
+  return Walk::template count_body<Isa::kAvx2, Dim, kUniform>(in, i0, i1);
+}
+template <class Walk, int Dim, bool kUniform>
+BGRID_FLATTEN BGRID_TARGET_AVX512 std::int64_t count_avx512(const SearchInput& in, std::int64_t i0,
+                                                            std::int64_t i1) {
+  return Walk::template count_body<Isa::kAvx512, Dim, kUniform>(in, i0, i1);
+}
+#endif
+
+/// The search of particles [i0, i1) with the instruction set `isa`.
+template <class Walk, int Dim, bool kUniform, class Sink>
+void scan_particles(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1, Sink& sink) {
+#if BGRID_X86_SIMD
+  if (isa == Isa::kAvx512) return scan_avx512<Walk, Dim, kUniform>(in, i0, i1, sink);
+  if (isa == Isa::kAvx2) return scan_avx2<Walk, Dim, kUniform>(in, i0, i1, sink);
+#endif
+  (void)isa;
+  scan_generic<Walk, Dim, kUniform>(in, i0, i1, sink);
+}
+
+/// The number of pairs of particles [i0, i1), with the instruction set `isa`.
+template <class Walk, int Dim, bool kUniform>
+std::int64_t count_pairs(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1) {
+#if BGRID_X86_SIMD
+  if (isa == Isa::kAvx512) return count_avx512<Walk, Dim, kUniform>(in, i0, i1);
+  if (isa == Isa::kAvx2) return count_avx2<Walk, Dim, kUniform>(in, i0, i1);
+#endif
+  (void)isa;
+  return count_generic<Walk, Dim, kUniform>(in, i0, i1);
+}
 
 // Below this many particles the search runs on one thread: a parallel region costs more than
 // it saves. The output does not depend on it.
@@ -103,7 +160,7 @@ inline void split_ranges(Pipeline& p, int team, double count_cost) {
 template <class Walk, int Dim, bool kUniform>
 std::int64_t pipeline_offset(Isa isa, const SearchInput& in, const Pipeline& p, int t) {
   if (t == 0) return 0;
-  p.counted[t - 1].store(Walk::template count<Dim, kUniform>(isa, in, p.begins[t - 1], p.begins[t]),
+  p.counted[t - 1].store(count_pairs<Walk, Dim, kUniform>(isa, in, p.begins[t - 1], p.begins[t]),
                          std::memory_order_release);
   std::int64_t offset = 0;
   for (int u = 0; u < t; ++u) {
@@ -152,7 +209,7 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
     if (t > 0) std::fill(counts + (perm != nullptr ? 0 : begin), counts + n, 0);
     Writer sink(in, out, counts, offset, stream, perm);
     sink.rows = rows;
-    Walk::template scan<Dim, kUniform>(isa, in, begin, stop, sink);
+    scan_particles<Walk, Dim, kUniform>(isa, in, begin, stop, sink);
     sink.finish();
     p.filled[t] = sink.k;
 #pragma omp barrier
@@ -171,7 +228,7 @@ std::int64_t search(const SearchInput& in, std::int64_t n, const SearchOutput& o
   WriteSink<Dim, Kind, kUniform, kKernel, Walk::kRuns> sink(in, out, countiac, 0,
                                                             n >= kStreamingStoresMin, o.perm);
   sink.rows = o.rows;
-  Walk::template scan<Dim, kUniform>(active_isa(), in, 0, n, sink);
+  scan_particles<Walk, Dim, kUniform>(active_isa(), in, 0, n, sink);
   sink.finish();
   return sink.k;
 }
