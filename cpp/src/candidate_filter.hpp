@@ -149,6 +149,22 @@ alignas(32) inline constexpr std::int32_t kCompress64[16][8] = {
     {4, 5, 6, 7, 0, 1, 0, 1}, {0, 1, 4, 5, 6, 7, 0, 1}, {2, 3, 4, 5, 6, 7, 0, 1},
     {0, 1, 2, 3, 4, 5, 6, 7}};
 
+/// The accepted lanes (mask) of dx, r2 and (variable h) hbar, moved to the front and stored at
+/// position m of the batch.
+template <int Dim, bool kUniform>
+BGRID_TARGET_AVX2 inline void store_packed_avx2(Batch<Dim>& b, int m, int mask, const __m256d* d,
+                                                __m256d r2, __m256d hbar) {
+  const __m256i perm = _mm256_load_si256(reinterpret_cast<const __m256i*>(kCompress64[mask]));
+  for (int a = 0; a < Dim; ++a)
+    _mm256_storeu_ps(reinterpret_cast<float*>(b.dx[a] + m),
+                     _mm256_permutevar8x32_ps(_mm256_castpd_ps(d[a]), perm));
+  _mm256_storeu_ps(reinterpret_cast<float*>(b.r2 + m),
+                   _mm256_permutevar8x32_ps(_mm256_castpd_ps(r2), perm));
+  if constexpr (!kUniform)
+    _mm256_storeu_ps(reinterpret_cast<float*>(b.hbar + m),
+                     _mm256_permutevar8x32_ps(_mm256_castpd_ps(hbar), perm));
+}
+
 /// Four candidates at a time: plain loads, the test, and a compress through a shuffle table.
 template <int Dim, bool kUniform, bool kStore = true>
 BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i, const double* xi,
@@ -202,15 +218,7 @@ BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i,
           _mm_add_epi32(j, one), _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress[mask])));
       _mm_storeu_si128(reinterpret_cast<__m128i*>(b.j + m), packed);
       _mm_storeu_si128(reinterpret_cast<__m128i*>(b.i + m), vi);
-      const __m256i perm = _mm256_load_si256(reinterpret_cast<const __m256i*>(kCompress64[mask]));
-      for (int a = 0; a < Dim; ++a)
-        _mm256_storeu_ps(reinterpret_cast<float*>(b.dx[a] + m),
-                         _mm256_permutevar8x32_ps(_mm256_castpd_ps(d[a]), perm));
-      _mm256_storeu_ps(reinterpret_cast<float*>(b.r2 + m),
-                       _mm256_permutevar8x32_ps(_mm256_castpd_ps(r2), perm));
-      if constexpr (!kUniform)
-        _mm256_storeu_ps(reinterpret_cast<float*>(b.hbar + m),
-                         _mm256_permutevar8x32_ps(_mm256_castpd_ps(hbar), perm));
+      store_packed_avx2<Dim, kUniform>(b, m, mask, d, r2, hbar);
     }
     m += __builtin_popcount(static_cast<unsigned>(mask));
   };

@@ -137,17 +137,9 @@ BGRID_TARGET_AVX2 inline void run_filter_avx2(const SearchInput& in, std::int32_
                        _mm_shuffle_epi8(_mm_add_epi32(_mm_min_epi32(va_id, id), one), pack));
       _mm_storeu_si128(reinterpret_cast<__m128i*>(b.j + m),
                        _mm_shuffle_epi8(_mm_add_epi32(_mm_max_epi32(va_id, id), one), pack));
-      const __m256i perm = _mm256_load_si256(reinterpret_cast<const __m256i*>(kCompress64[mask]));
-      for (int k = 0; k < Dim; ++k) {
-        const __m256d dk = _mm256_blendv_pd(d[k], _mm256_sub_pd(zero, d[k]), swap64);
-        _mm256_storeu_ps(reinterpret_cast<float*>(b.dx[k] + m),
-                         _mm256_permutevar8x32_ps(_mm256_castpd_ps(dk), perm));
-      }
-      _mm256_storeu_ps(reinterpret_cast<float*>(b.r2 + m),
-                       _mm256_permutevar8x32_ps(_mm256_castpd_ps(r2), perm));
-      if constexpr (!kUniform)
-        _mm256_storeu_ps(reinterpret_cast<float*>(b.hbar + m),
-                         _mm256_permutevar8x32_ps(_mm256_castpd_ps(hbar), perm));
+      for (int k = 0; k < Dim; ++k)
+        d[k] = _mm256_blendv_pd(d[k], _mm256_sub_pd(zero, d[k]), swap64);
+      store_packed_avx2<Dim, kUniform>(b, m, mask, d, r2, hbar);
     }
     m += __builtin_popcount(static_cast<unsigned>(mask));
   }
