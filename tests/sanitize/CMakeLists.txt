@@ -40,7 +40,7 @@ if(NOT BGRID_SANITIZE)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize_build.cmake)
   # The longest test (a build of its own): started first, so that the others run beside it.
   set_tests_properties(sanitize.build PROPERTIES
-    TIMEOUT 1500 COST 10000 FIXTURES_SETUP sanitize_tree)
+    TIMEOUT 2400 COST 10000 FIXTURES_SETUP sanitize_tree)
 
   # Each group runs the tree's own tests with ctest. GoogleTest cases are registered once their
   # executable is built, so in that tree the C++ suites are exactly the tests whose suite name is
