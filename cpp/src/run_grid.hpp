@@ -24,13 +24,13 @@ struct RunGrid {
   std::array<int, 3> n{1, 1, 1};  // divisions per axis (the coordinate axes, in order)
   std::array<std::int64_t, 3> stride{1, 1, 1};  // of the grid with one empty border layer
   std::int64_t cells = 0;                       // cells, border included
-  Buffer<std::int32_t> cell;         // per caller's particle: its cell, then (sorted) per new one
-  Buffer<std::int32_t> sorted_cell;  // per new number: its cell
-  Buffer<std::int64_t> start;        // cells + 1: the first new number of each cell
-  Buffer<std::int32_t> counts;       // per part and cell: particles, then cursors
-  Buffer<std::int32_t> perm;         // new number -> caller's index
-  Buffer<double> xs;                 // Dim * n: axis d of new number a at xs[d * n + a]
-  Buffer<double> hs;                 // per new number: h (variable h only)
+  Buffer<std::int32_t> cell;                    // per caller's particle: its cell
+  Buffer<std::int32_t> sorted_cell;             // per new number: its cell
+  Buffer<std::int64_t> start;                   // cells + 1: the first new number of each cell
+  Buffer<std::int32_t> counts;                  // per part and cell: particles, then cursors
+  Buffer<std::int32_t> perm;                    // new number -> caller's index
+  Buffer<double> xs;                            // Dim * n: axis d of new number a at xs[d * n + a]
+  Buffer<double> hs;                            // per new number: h (variable h only)
 
   double bytes() const {
     return static_cast<double>(cell.bytes() + sorted_cell.bytes() + start.bytes() + counts.bytes() +

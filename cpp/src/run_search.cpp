@@ -13,10 +13,9 @@ struct RunWalk {
   static constexpr bool kRuns = true;
   template <int Dim>
   static std::int64_t weight(const SearchInput& in, std::int64_t a) {
-    std::int64_t lo[5], hi[5], w = 0;
+    std::int64_t lo[5], hi[5];
     const int runs = half_stencil<Dim>(in, a, lo, hi);
-    for (int r = 0; r < runs; ++r) w += std::max<std::int64_t>(0, hi[r] - lo[r]);
-    return w;
+    return run_candidates(lo, hi, runs);
   }
   template <Isa I, int Dim, bool kUniform>
   static std::int64_t count_body(const SearchInput& in, std::int64_t i0, std::int64_t i1) {

@@ -45,6 +45,13 @@ inline int half_stencil(const SearchInput& in, std::int64_t a, std::int64_t* lo,
   return 5;
 }
 
+/// The candidates in the runs [lo[r], hi[r]) for r < runs (the first may be empty).
+inline std::int64_t run_candidates(const std::int64_t* lo, const std::int64_t* hi, int runs) {
+  std::int64_t c = 0;
+  for (int r = 0; r < runs; ++r) c += std::max<std::int64_t>(0, hi[r] - lo[r]);
+  return c;
+}
+
 /// The portable test of the run [p, stop) against particle a (see filter_generic).
 template <int Dim, bool kUniform, bool kStore = true>
 inline void run_filter_generic(const SearchInput& in, std::int32_t a, const double* xa, double ha,
@@ -231,9 +238,9 @@ inline void run_scan_body(const SearchInput& in, std::int64_t i0, std::int64_t i
     double xa[Dim];
     for (int d = 0; d < Dim; ++d) xa[d] = in.axis[d][a];
     const double ha = kUniform ? 0.0 : in.filter.h[a];
-    std::int64_t lo[5], hi[5], candidates = 0;
+    std::int64_t lo[5], hi[5];
     const int runs = half_stencil<Dim>(in, a, lo, hi);
-    for (int r = 0; r < runs; ++r) candidates += std::max<std::int64_t>(0, hi[r] - lo[r]);
+    const std::int64_t candidates = run_candidates(lo, hi, runs);
     // Room for all of a's candidates: flush first if needed, then test its runs whole. A particle
     // with more candidates than a batch holds (a dense clump) is tested in pieces.
     if (b.m + candidates > kBatch && b.m > 0) {
