@@ -18,7 +18,7 @@ namespace bgrid::detail {
 struct SearchScratch {
   Buffer<int> private_counts;        // per thread after the first: its countiac contributions
   Buffer<std::int64_t> block_pairs;  // block weights, then the ranges of the threads
-  std::unique_ptr<std::atomic<std::int64_t>[]> published;  // per thread: a count, -1 until known
+  std::unique_ptr<std::atomic<std::int64_t>[]> published;  // per thread: a position, -1 until known
   int published_size = 0;
 
   std::size_t bytes() const { return private_counts.bytes() + block_pairs.bytes(); }

@@ -99,9 +99,12 @@ struct Pipeline {
   std::int64_t* prefix = nullptr;  // blocks + 1: the block weights, then their prefix sums
   std::int64_t* bounds = nullptr;  // per thread: its first block (team + 1 values)
   std::int64_t* begins = nullptr;  // per thread: its first particle (team + 1 values)
+  std::int64_t* mid_blocks = nullptr;  // per thread: where it publishes its output position
+  std::int64_t* mids = nullptr;        // the same as particles (team values)
   std::int64_t* filled = nullptr;  // per thread: the end of its pairs in the output
   int* priv = nullptr;             // (threads - 1) * n: the counts of threads 1, 2, ...
-  std::atomic<std::int64_t>* counted = nullptr;  // per thread: a range's count, -1 until known
+  std::atomic<std::int64_t>* at_mid = nullptr;  // per thread: its output position at its mid,
+                                                // -1 until it gets there
   int team = 1;                                  // the threads the region got
 };
 
@@ -111,16 +114,18 @@ inline Pipeline prepare(std::int64_t n, int threads, SearchScratch& scratch) {
   p.n = n;
   p.blocks = std::max<std::int64_t>(
       threads, std::min<std::int64_t>(n / kMinBlock, threads * kBlocksPerThread));
-  p.prefix = scratch.block_pairs.ensure(static_cast<std::size_t>(p.blocks) + 1 + 3 * (threads + 1));
+  p.prefix = scratch.block_pairs.ensure(static_cast<std::size_t>(p.blocks) + 1 + 5 * (threads + 1));
   p.bounds = p.prefix + p.blocks + 1;
   p.begins = p.bounds + threads + 1;
   p.filled = p.begins + threads + 1;
+  p.mid_blocks = p.filled + threads + 1;
+  p.mids = p.mid_blocks + threads + 1;
   p.priv = scratch.private_counts.ensure(static_cast<std::size_t>(threads - 1) * n);
   if (scratch.published_size < threads) {
     scratch.published.reset(new std::atomic<std::int64_t>[threads]);
     scratch.published_size = threads;
   }
-  p.counted = scratch.published.get();
+  p.at_mid = scratch.published.get();
   return p;
 }
 
@@ -143,33 +148,31 @@ inline void split_ranges(Pipeline& p, int team, double count_cost) {
   p.team = team;
   p.prefix[0] = 0;
   for (std::int64_t b = 0; b < p.blocks; ++b) p.prefix[b + 1] += p.prefix[b];
-  split_pipelined(p.prefix, p.blocks, team, count_cost, p.bounds);
-  for (int u = 0; u <= team; ++u) {
-    std::int64_t i1;
-    split_range(p.n, static_cast<int>(p.blocks), static_cast<int>(p.bounds[u]), p.begins[u], i1);
-  }
-  for (int u = 0; u < team; ++u) p.counted[u].store(-1, std::memory_order_relaxed);
+  split_pipelined(p.prefix, p.blocks, team, count_cost, p.bounds, p.mid_blocks);
+  // The first particle of a block; block `blocks` starts at n.
+  const auto first = [&p](std::int64_t b) {
+    std::int64_t i0, i1;
+    split_range(p.n, static_cast<int>(p.blocks), static_cast<int>(b), i0, i1);
+    return i0;
+  };
+  for (int u = 0; u <= team; ++u) p.begins[u] = first(p.bounds[u]);
+  for (int u = 0; u < team; ++u) p.mids[u] = first(p.mid_blocks[u]);
+  for (int u = 0; u < team; ++u) p.at_mid[u].store(-1, std::memory_order_relaxed);
 }
 
-// Where thread t's pairs start in the output. Thread t >= 1 counts the range before its own,
-// publishes that count, and adds up the counts of all earlier ranges as they arrive. It spins
-// on them rather than blocking: each is published by a thread that started at the same time
-// and counts one range, which the split sized to end about when the fills before it need it,
-// so the waits are short (with more threads than free cores a descheduled thread makes the
-// later ones spin until it runs again; the result is the same).
+// Where thread t's pairs start in the output. Thread t >= 1 counts the tail of range t-1 (from
+// that thread's mid on), then waits for thread t-1 to publish its output position at the mid.
+// It spins rather than blocks: the split sized the tail so that the position arrives about when
+// the count ends, so the waits are short (with more threads than free cores a descheduled
+// thread makes the later ones spin until it runs again; the result is the same).
 template <class Walk, int Dim, bool kUniform>
 std::int64_t pipeline_offset(Isa isa, const SearchInput& in, const Pipeline& p, int t) {
   if (t == 0) return 0;
-  p.counted[t - 1].store(count_pairs<Walk, Dim, kUniform>(isa, in, p.begins[t - 1], p.begins[t]),
-                         std::memory_order_release);
-  std::int64_t offset = 0;
-  for (int u = 0; u < t; ++u) {
-    std::int64_t c;
-    while ((c = p.counted[u].load(std::memory_order_acquire)) < 0) {
-    }
-    offset += c;
+  const std::int64_t tail = count_pairs<Walk, Dim, kUniform>(isa, in, p.mids[t - 1], p.begins[t]);
+  std::int64_t at;
+  while ((at = p.at_mid[t - 1].load(std::memory_order_acquire)) < 0) {
   }
-  return offset;
+  return at + tail;
 }
 
 // countiac += the counts of threads 1, 2, ... In index order thread u counted only from its
@@ -186,8 +189,9 @@ inline void sum_counts(int* countiac, const Pipeline& p, bool everywhere) {
 }
 
 // Pipelined over contiguous ranges of particles (see work_split.hpp): thread 0 fills the first
-// range right away; thread t counts range t-1, waits for the counts of the ranges before it,
-// and fills range t at the offset they give. Each thread adds its pairs to its own part of
+// range right away; thread t counts the tail of range t-1, adds it to the output position that
+// thread t-1 publishes when it reaches that tail, and fills range t from there. The ranges, and
+// so the output, depend only on the thread count. Each thread adds its pairs to its own part of
 // countiac (thread 0 to countiac itself), summed at the end.
 template <class Walk, int Dim, KernelType Kind, bool kUniform, bool kKernel>
 std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const SearchOutput& out,
@@ -203,13 +207,16 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
     weigh_blocks<Walk, Dim>(in, p);
 #pragma omp single
     split_ranges(p, team_size(), kCountCost[Dim - 1]);
-    const std::int64_t begin = p.begins[t], stop = p.begins[t + 1];
+    const std::int64_t begin = p.begins[t], mid = p.mids[t], stop = p.begins[t + 1];
     const std::int64_t offset = pipeline_offset<Walk, Dim, kUniform>(isa, in, p, t);
     int* counts = t == 0 ? countiac : p.priv + static_cast<std::size_t>(t - 1) * n;
     if (t > 0) std::fill(counts + (perm != nullptr ? 0 : begin), counts + n, 0);
     Writer sink(in, out, counts, offset, stream, perm);
     sink.rows = rows;
-    scan_particles<Walk, Dim, kUniform>(isa, in, begin, stop, sink);
+    // Up to the mid, where sink.k is the output position of the tail that thread t + 1 counted.
+    scan_particles<Walk, Dim, kUniform>(isa, in, begin, mid, sink);
+    p.at_mid[t].store(sink.k, std::memory_order_release);
+    scan_particles<Walk, Dim, kUniform>(isa, in, mid, stop, sink);
     sink.finish();
     p.filled[t] = sink.k;
 #pragma omp barrier

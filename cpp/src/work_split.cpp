@@ -6,48 +6,65 @@
 namespace bgrid::detail {
 namespace {
 
+// The first block boundary b >= from with prefix[b] - prefix[from] >= budget (blocks if none).
+std::int64_t boundary(const std::int64_t* prefix, std::int64_t blocks, std::int64_t from,
+                      double budget) {
+  const double target = static_cast<double>(prefix[from]) + std::max(0.0, budget);
+  const std::int64_t* hit = std::lower_bound(prefix + from, prefix + blocks + 1, target,
+                                             [](std::int64_t v, double x) { return v < x; });
+  return std::min<std::int64_t>(hit - prefix, blocks);
+}
+
 // Greedy ranges for a time budget tau: each thread takes blocks until its work reaches tau.
-// Returns the work left for the last thread beyond tau (<= 0 when tau is enough).
+// Returns the last thread's finishing time beyond tau (<= 0 when tau is enough).
 double greedy(const std::int64_t* prefix, std::int64_t blocks, int threads, double count_cost,
-              double tau, std::int64_t* bounds) {
+              double tau, std::int64_t* bounds, std::int64_t* mids) {
+  const auto work = [prefix](std::int64_t a, std::int64_t b) {
+    return static_cast<double>(prefix[b] - prefix[a]);
+  };
   bounds[0] = 0;
-  double previous = 0.0;
+  double start = 0.0;  // Q(t): when thread t can start filling
   for (int t = 0; t + 1 < threads; ++t) {
-    const double budget = tau - count_cost * previous;
-    const std::int64_t from = bounds[t];
-    // The first boundary b >= from with prefix[b] - prefix[from] >= budget.
-    const double target = static_cast<double>(prefix[from]) + std::max(0.0, budget);
-    const std::int64_t* hit = std::lower_bound(prefix + from, prefix + blocks + 1, target,
-                                               [](std::int64_t v, double x) { return v < x; });
-    bounds[t + 1] = std::min<std::int64_t>(hit - prefix, blocks);
-    previous = static_cast<double>(prefix[bounds[t + 1]] - prefix[from]);
+    const std::int64_t a = bounds[t];
+    const std::int64_t b = boundary(prefix, blocks, a, tau - start);
+    bounds[t + 1] = b;
+    // The mid where thread t reaches it as thread t + 1 finishes counting the tail after it:
+    // start + W(a, m) = c W(m, b), at the block boundary nearest to it.
+    const double ahead = (count_cost * work(a, b) - start) / (1.0 + count_cost);
+    std::int64_t m = boundary(prefix, b, a, ahead);
+    const auto ready = [&](std::int64_t mid) {
+      return std::max(start + work(a, mid), count_cost * work(mid, b));
+    };
+    if (m > a && ready(m - 1) <= ready(m)) --m;
+    mids[t] = m;
+    start = ready(m);
   }
   bounds[threads] = blocks;
-  const double last =
-      count_cost * previous + static_cast<double>(prefix[blocks] - prefix[bounds[threads - 1]]);
-  return last - tau;
+  mids[threads - 1] = blocks;
+  return start + work(bounds[threads - 1], blocks) - tau;
 }
 
 }  // namespace
 
 void split_pipelined(const std::int64_t* prefix, std::int64_t blocks, int threads,
-                     double count_cost, std::int64_t* bounds) {
+                     double count_cost, std::int64_t* bounds, std::int64_t* mids) {
   if (threads <= 1) {
     bounds[0] = 0;
     bounds[1] = blocks;
+    mids[0] = blocks;
     return;
   }
   // Bisection on the common finishing time.
   double lo = 0.0, hi = static_cast<double>(prefix[blocks]) * (1.0 + count_cost) + 1.0;
   for (int iteration = 0; iteration < 60; ++iteration) {
     const double mid = 0.5 * (lo + hi);
-    if (greedy(prefix, blocks, threads, count_cost, mid, bounds) <= 0.0) {
+    if (greedy(prefix, blocks, threads, count_cost, mid, bounds, mids) <= 0.0) {
       hi = mid;
     } else {
       lo = mid;
     }
   }
-  greedy(prefix, blocks, threads, count_cost, hi, bounds);
+  greedy(prefix, blocks, threads, count_cost, hi, bounds, mids);
 }
 
 }  // namespace bgrid::detail

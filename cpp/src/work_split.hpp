@@ -7,18 +7,25 @@
 namespace bgrid::detail {
 
 /**
- * Splits blocks of particles into `threads` contiguous ranges for a pipelined search: thread 0
- * fills range 0 from the start of the output, and thread t >= 1 first counts the pairs of range
- * t-1 (so that the offset of range t is known once the counts of ranges 0..t-1 are in), then
- * fills range t. With a counting cost of `count_cost` per unit of work (filling costs 1), the
- * ranges are chosen so that all threads finish together:
- *   work(0) = W(0),   work(t) = count_cost * W(t-1) + W(t).
+ * Splits blocks of particles into `threads` contiguous ranges for a pipelined search. Thread 0
+ * fills range 0 from the start of the output. Thread t >= 1 must know where its pairs start: it
+ * counts the pairs of the tail of range t-1, from block mids[t-1] on, while thread t-1 fills that
+ * range; thread t-1 publishes its output position when it reaches mids[t-1], and that position
+ * plus the tail's count is thread t's offset. Thread t then fills range t (and publishes at
+ * mids[t] in turn). With a counting cost of `count_cost` per unit of work (filling costs 1), and
+ * Q(t) the time at which thread t can start filling (Q(0) = 0),
+ *   Q(t) = max(Q(t-1) + W(range t-1 up to mids[t-1]), count_cost * W(tail of range t-1)),
+ * the mids are chosen so that both terms meet, and the ranges so that all threads finish
+ * together: Q(t) + W(range t) equal for every t. Counting only a tail costs count_cost/(1 +
+ * count_cost) of thread t-1's range instead of count_cost of it.
  *
  * @param prefix   prefix sums of the block weights, blocks + 1 values, prefix[0] = 0
  * @param bounds   [out] threads + 1 block indices, bounds[0] = 0, bounds[threads] = blocks
+ * @param mids     [out] threads block indices, bounds[t] <= mids[t] <= bounds[t + 1]
+ *                 (mids[threads - 1] = blocks: nobody waits for the last thread)
  */
 void split_pipelined(const std::int64_t* prefix, std::int64_t blocks, int threads,
-                     double count_cost, std::int64_t* bounds);
+                     double count_cost, std::int64_t* bounds, std::int64_t* mids);
 
 }  // namespace bgrid::detail
 
