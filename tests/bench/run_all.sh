@@ -338,7 +338,10 @@ build_source=${build_source:-$source_dir}
 commit_line() {
   local c
   c=$(git -C "$build_source" rev-parse --short HEAD 2>/dev/null || echo unknown)
-  git -C "$build_source" diff --quiet HEAD -- cpp fortran legacy_sph tests/bench 2>/dev/null ||
+  # The tables and figures this script writes do not count: a run that resumes after some are
+  # written measures the same program.
+  git -C "$build_source" diff --quiet HEAD -- cpp fortran legacy_sph tests/bench \
+    ':(exclude)tests/bench/results' ':(exclude)tests/bench/README.md' 2>/dev/null ||
     c="$c (with uncommitted changes)"
   echo "$c"
 }
