@@ -96,16 +96,16 @@ constexpr double kCountCost[3] = {0.15, 0.3, 0.4};
 struct Pipeline {
   std::int64_t n = 0;
   std::int64_t blocks = 0;
-  std::int64_t* prefix = nullptr;  // blocks + 1: the block weights, then their prefix sums
-  std::int64_t* bounds = nullptr;  // per thread: its first block (team + 1 values)
-  std::int64_t* begins = nullptr;  // per thread: its first particle (team + 1 values)
+  std::int64_t* prefix = nullptr;      // blocks + 1: the block weights, then their prefix sums
+  std::int64_t* bounds = nullptr;      // per thread: its first block (team + 1 values)
+  std::int64_t* begins = nullptr;      // per thread: its first particle (team + 1 values)
   std::int64_t* mid_blocks = nullptr;  // per thread: where it publishes its output position
   std::int64_t* mids = nullptr;        // the same as particles (team values)
-  std::int64_t* filled = nullptr;  // per thread: the end of its pairs in the output
-  int* priv = nullptr;             // (threads - 1) * n: the counts of threads 1, 2, ...
+  std::int64_t* filled = nullptr;      // per thread: the end of its pairs in the output
+  int* priv = nullptr;                 // (threads - 1) * n: the counts of threads 1, 2, ...
   std::atomic<std::int64_t>* at_mid = nullptr;  // per thread: its output position at its mid,
                                                 // -1 until it gets there
-  int team = 1;                                  // the threads the region got
+  int team = 1;                                 // the threads the region got
 };
 
 // The blocks and the scratch space for a search of n particles on up to `threads` threads.
