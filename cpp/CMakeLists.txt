@@ -8,6 +8,7 @@ add_library(bgrid_objects OBJECT
   src/kernel.cpp
   src/grid_layout.cpp
   src/bounding_grid.cpp
+  src/canonical_rows.cpp
   src/pair_finder.cpp
   src/pipelined_search.cpp
   src/run_grid.cpp

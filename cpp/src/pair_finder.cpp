@@ -13,6 +13,7 @@
 #include "bgrid/kernel.hpp"
 #include "bounding_grid.hpp"
 #include "buffer.hpp"
+#include "canonical_rows.hpp"
 #include "cell_order.hpp"
 #include "exact_radius.hpp"
 #include "grid_layout.hpp"
@@ -69,6 +70,7 @@ struct PairFinder::Impl {
   Buffer<int> cell_pair_j;
   Buffer<double> cell_w, cell_dwdx;
   std::int64_t cell_capacity = 0;  // pairs the cell-order list has room for
+  detail::RowScratch row_scratch;  // the canonical order from the any-order search
 
   Status fail(Status s, const char* format, ...) {
     va_list args;
@@ -83,7 +85,8 @@ struct PairFinder::Impl {
            static_cast<double>(search_scratch.bytes() + scan_results.bytes() + scan_flags.bytes() +
                                cell_x.bytes() + cell_h.bytes() + cell_counts.bytes() +
                                cell_rows.bytes() + cell_row_begin.bytes() + cell_sums.bytes() +
-                               cell_pair_j.bytes() + cell_w.bytes() + cell_dwdx.bytes());
+                               cell_pair_j.bytes() + cell_w.bytes() + cell_dwdx.bytes() +
+                               row_scratch.bytes());
   }
 
   Status check_arguments(const Particles& p, int skf, const PairList& out) {
@@ -211,10 +214,11 @@ struct PairFinder::Impl {
     for (int d = 0; d < Dim; ++d) used[d] = layout.n[d];
   }
 
-  // The canonical order on a cell-ordered grid: the search in cell order writes its pairs into
-  // the finder's own list (grown, and the search repeated, when they do not fit; then kept for
-  // later calls), and they are gathered into the caller's arrays row by row in the caller's
-  // order. Returns the pair count.
+  // The canonical order on a cell-ordered bounding grid (a numbering that does not follow space,
+  // with divisions set by the caller or too spread for the run grid): the search in cell order
+  // writes its pairs into the finder's own list (grown, and the search repeated, when they do
+  // not fit; then kept for later calls), and they are gathered into the caller's arrays row by
+  // row in the caller's order. Returns the pair count.
   template <int Dim>
   std::int64_t canonical_from_cells(const SearchInput& in, std::int64_t n, const SearchOutput& out,
                                     int* counts, detail::SearchOptions options, int parts) {
@@ -267,13 +271,12 @@ struct PairFinder::Impl {
     return options;
   }
 
-  // Any order on the run grid planned in `runs` (run_grid.hpp): the particles sorted by cell,
-  // the search of their half stencils, and countiac back in the caller's numbering.
+  // The particles sorted into the run grid planned in `runs` (run_grid.hpp), and the search's
+  // input on it. Zeroes the counts by cell order.
   template <int Dim>
-  Status find_any_on_runs(const Particles& p, KernelType kind, double scale, bool uniform,
-                          int threads, const Bounds& bounds, PairList& out) {
+  SearchInput prepare_runs(const Particles& p, double scale, bool uniform, int parts,
+                           const Bounds& bounds) {
     const std::int64_t n = p.n;
-    const int parts = n >= kParallelGridMin ? threads : 1;
     detail::build_run_grid<Dim>(p.x, uniform ? nullptr : p.h, n, bounds, parts, runs);
     for (int d = 0; d < Dim; ++d) used[d] = runs.n[d];
     int* counts = cell_counts.ensure(n);
@@ -290,10 +293,76 @@ struct PairFinder::Impl {
     in.start = runs.start.data();
     in.row = Dim >= 2 ? runs.stride[1] : 0;
     in.plane = Dim >= 3 ? runs.stride[2] : 0;
+    return in;
+  }
+
+  // Any order on the run grid planned in `runs`: the search of the particles' half stencils,
+  // and countiac back in the caller's numbering.
+  template <int Dim>
+  Status find_any_on_runs(const Particles& p, KernelType kind, double scale, bool uniform,
+                          int threads, const Bounds& bounds, PairList& out) {
+    const std::int64_t n = p.n;
+    const int parts = n >= kParallelGridMin ? threads : 1;
+    const SearchInput in = prepare_runs<Dim>(p, scale, uniform, parts, bounds);
+    int* counts = cell_counts.data();
     const SearchOutput so = search_output(out);
     detail::SearchOptions options = search_options(kind, uniform, threads);
     const std::int64_t total = detail::search_runs<Dim>(in, n, so, counts, options, search_scratch);
     detail::scatter_counts(counts, runs.perm.data(), n, parts, out.countiac);
+    return finish(total, out);
+  }
+
+  // The canonical order on the run grid, for a numbering that does not follow space
+  // (canonical_rows.hpp): the pairs of the any-order search, without kernel values, into the
+  // finder's own list (grown, and the search repeated, when they do not fit; then kept for
+  // later calls); then moved into their rows of the caller's arrays, and the rows sorted and
+  // filled. Nothing is written when the pairs do not fit the caller's arrays.
+  template <int Dim>
+  Status find_canonical_on_runs(const Particles& p, KernelType kind, double scale, bool uniform,
+                                int threads, const Bounds& bounds, PairList& out) {
+    const std::int64_t n = p.n;
+    const int parts = n >= kParallelGridMin ? threads : 1;
+    const SearchInput in = prepare_runs<Dim>(p, scale, uniform, parts, bounds);
+    int* counts = cell_counts.data();
+    detail::SearchOptions options = search_options(kind, uniform, threads);
+    options.pairs_only = true;
+    detail::RowScratch& rs = row_scratch;
+    rs.ensure_parts(threads);
+    SearchOutput* outputs = rs.outputs.data();
+    std::int64_t* found = rs.totals.data();
+    std::int64_t total = 0;
+    int nparts = 0;
+    for (;;) {
+      for (int u = 0; u < threads; ++u) {
+        detail::RowScratch::Part& part = rs.parts[u];
+        outputs[u].capacity = std::min<std::int64_t>(part.capacity, out.capacity);
+        outputs[u].pair_i = part.pair_i.ensure(part.capacity);
+        outputs[u].pair_j = part.pair_j.ensure(part.capacity);
+      }
+      nparts =
+          detail::search_runs_in_parts<Dim>(in, n, outputs, found, counts, options, search_scratch);
+      total = 0;
+      bool fits = true;
+      for (int u = 0; u < nparts; ++u) {
+        total += found[u];
+        fits = fits && found[u] <= outputs[u].capacity;
+      }
+      if (fits || total > out.capacity) break;
+      for (int u = 0; u < nparts; ++u) {
+        detail::RowScratch::Part& part = rs.parts[u];
+        if (found[u] > outputs[u].capacity)
+          part.capacity = std::min<std::int64_t>(found[u] + found[u] / 8, out.capacity);
+      }
+      std::fill(counts, counts + n, 0);
+    }
+    for (int u = 0; u < nparts; ++u) rs.parts[u].pairs = found[u];
+    detail::scatter_counts(counts, runs.perm.data(), n, parts, out.countiac);
+    if (total <= out.capacity) {
+      detail::place_rows(nparts, n, parts, rs, out.pair_j);
+      const SearchOutput so = search_output(out);
+      detail::fill_rows<Dim>(p.x, uniform ? nullptr : p.h, p.h[0], kind, !pairs_only, n,
+                             rs.row_start.data(), parts, n >= detail::kStreamingStoresMin, so);
+    }
     return finish(total, out);
   }
 
@@ -328,14 +397,20 @@ struct PairFinder::Impl {
 
     const KernelType kind = static_cast<KernelType>(skf);
     const double scale = support_scale(kind);
-    if (order == Order::kAny) {
-      const std::array<int, 3>& req = requested[Dim - 1];
-      const bool automatic =
-          std::all_of(req.begin(), req.begin() + Dim, [](int v) { return v == 0; });
-      const double reach =
-          detail::conservative_reach(detail::support_radius(scale, hmax), bounds.max_abs);
-      if (automatic && detail::plan_run_grid(Dim, bounds, reach, detail::max_cells(n), runs))
+    // With automatic divisions the run grid serves any order, and the canonical order too when
+    // the caller's numbering does not follow space (then the bounding grid's search in that
+    // order would miss the cache at every step). Otherwise, or when the run grid would be too
+    // large, the bounding grid.
+    const std::array<int, 3>& req = requested[Dim - 1];
+    const bool automatic =
+        std::all_of(req.begin(), req.begin() + Dim, [](int v) { return v == 0; });
+    const double reach =
+        detail::conservative_reach(detail::support_radius(scale, hmax), bounds.max_abs);
+    if (automatic && detail::plan_run_grid(Dim, bounds, reach, detail::max_cells(n), runs)) {
+      if (order == Order::kAny)
         return find_any_on_runs<Dim>(p, kind, scale, uniform, threads, bounds, out);
+      if (!detail::index_order_is_local<Dim>(p.x, n, bounds, runs))
+        return find_canonical_on_runs<Dim>(p, kind, scale, uniform, threads, bounds, out);
     }
     build_grid<Dim>(X, bounds, detail::support_radius(scale, hmax), threads);
 

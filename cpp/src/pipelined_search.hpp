@@ -65,6 +65,20 @@ template <int Dim>
 std::int64_t search_runs(const SearchInput& in, std::int64_t n, const SearchOutput& out,
                          int* countiac, const SearchOptions& options, SearchScratch& scratch);
 
+/**
+ * The pairs of search_runs without kernel values (options.pairs_only is implied), each thread's
+ * range of particles into its own output: part t of the pairs goes to outs[t] (outs holds
+ * options.threads outputs), from its start, never past its capacity, and totals[t] receives its
+ * count. Returns the number of parts (at most options.threads); together they hold each pair
+ * once, and the parts depend only on the thread count. countiac as in search_runs.
+ *
+ * May throw std::bad_alloc (the scratch space grows).
+ */
+template <int Dim>
+int search_runs_in_parts(const SearchInput& in, std::int64_t n, const SearchOutput* outs,
+                         std::int64_t* totals, int* countiac, const SearchOptions& options,
+                         SearchScratch& scratch);
+
 }  // namespace bgrid::detail
 
 #endif  // BGRID_SRC_PIPELINED_SEARCH_HPP

@@ -46,6 +46,34 @@ bool plan_run_grid(int dim, const Bounds& bounds, double reach, std::int64_t max
 }
 
 template <int Dim>
+bool index_order_is_local(const double* x, std::int64_t n, const Bounds& bounds, const RunGrid& g) {
+  if (n < 2) return true;
+  double lo[Dim], inv[Dim], last[Dim];
+  for (int d = 0; d < Dim; ++d) {
+    lo[d] = bounds.lo[d];
+    last[d] = g.n[d] - 1.0;
+    inv[d] = g.n[d] > 1 ? g.n[d] / (bounds.hi[d] - bounds.lo[d]) : 0.0;
+  }
+  // Neighbours along any axis: a numbering may run along any axis first.
+  const auto neighbours = [&](std::int64_t j) {
+    for (int d = 0; d < Dim; ++d) {
+      const int a = cell_of(x[j * Dim + d], lo[d], inv[d], last[d]);
+      const int b = cell_of(x[(j + 1) * Dim + d], lo[d], inv[d], last[d]);
+      if (a - b > 1 || b - a > 1) return false;
+    }
+    return true;
+  };
+  // The sample of the bounding grid's test (bounding_grid.cpp); most must be neighbours.
+  const std::int64_t step = std::max<std::int64_t>(1, n / 4096);
+  std::int64_t near = 0, tried = 0;
+  for (std::int64_t j = 0; j + 1 < n; j += step) {
+    near += neighbours(j) ? 1 : 0;
+    ++tried;
+  }
+  return 2 * near >= tried;
+}
+
+template <int Dim>
 void build_run_grid(const double* x, const double* h, std::int64_t n, const Bounds& bounds,
                     int parts, RunGrid& g) {
   double lo[Dim], inv[Dim], last[Dim];
@@ -82,8 +110,8 @@ void build_run_grid(const double* x, const double* h, std::int64_t n, const Boun
     }
     for (std::int64_t j = j0; j < j1; ++j) ++mine[cell[j]];
 #pragma omp barrier
-    // The cursors: part p's particles of cell c follow those of the parts before it, so that
-    // every cell keeps the caller's order (a stable sort).
+      // The cursors: part p's particles of cell c follow those of the parts before it, so that
+      // every cell keeps the caller's order (a stable sort).
 #pragma omp single
     {
       std::int64_t at = 0;
@@ -116,6 +144,9 @@ void build_run_grid(const double* x, const double* h, std::int64_t n, const Boun
   }
 }
 
+template bool index_order_is_local<1>(const double*, std::int64_t, const Bounds&, const RunGrid&);
+template bool index_order_is_local<2>(const double*, std::int64_t, const Bounds&, const RunGrid&);
+template bool index_order_is_local<3>(const double*, std::int64_t, const Bounds&, const RunGrid&);
 template void build_run_grid<1>(const double*, const double*, std::int64_t, const Bounds&, int,
                                 RunGrid&);
 template void build_run_grid<2>(const double*, const double*, std::int64_t, const Bounds&, int,

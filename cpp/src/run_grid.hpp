@@ -6,8 +6,10 @@
 // particle in a half stencil are then a few runs of consecutive particles (run_search.hpp): the
 // rest of its own cell and the next cell, and three cells of each following row. The search
 // tests them with plain vector loads, and the grid costs one counting sort: no outer lists to
-// fill. The bounding grid (bounding_grid.hpp) stays the search of the canonical order, whose
-// outer lists give each particle its partners already sorted.
+// fill. The bounding grid (bounding_grid.hpp) stays the search of the canonical order where the
+// caller's numbering follows space: its outer lists give each particle its partners already
+// sorted. Where it does not, the canonical order comes from this grid's search and a sort of
+// each row (canonical_rows.hpp).
 #ifndef BGRID_SRC_RUN_GRID_HPP
 #define BGRID_SRC_RUN_GRID_HPP
 
@@ -45,6 +47,15 @@ struct RunGrid {
  * the bounding grid, which stays O(n) for any spread.
  */
 bool plan_run_grid(int dim, const Bounds& bounds, double reach, std::int64_t max_cells, RunGrid& g);
+
+/**
+ * Whether the caller's numbering of the n particles x(Dim, n) follows space on the planned grid
+ * `g`: whether, in a sample of a few thousand, most particles lie in the same cell as the next
+ * one or in a neighbouring cell. Decides between the canonical searches (the
+ * caller's order, or any order then rows: canonical_rows.hpp).
+ */
+template <int Dim>
+bool index_order_is_local(const double* x, std::int64_t n, const Bounds& bounds, const RunGrid& g);
 
 /**
  * Sorts the n particles x(Dim, n) (and h, unless null) into the cells of the planned grid `g`,

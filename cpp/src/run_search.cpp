@@ -35,6 +35,25 @@ std::int64_t search_runs(const SearchInput& in, std::int64_t n, const SearchOutp
   return driver::search_with_kernel<RunWalk, Dim>(in, n, out, countiac, options, scratch);
 }
 
+template <int Dim>
+int search_runs_in_parts(const SearchInput& in, std::int64_t n, const SearchOutput* outs,
+                         std::int64_t* totals, int* countiac, const SearchOptions& options,
+                         SearchScratch& scratch) {
+  // Pairs only: one instantiation serves every kernel.
+  constexpr KernelType kAny = KernelType::kCubicSpline;
+  const int threads = options.threads;
+  return options.uniform ? driver::search_in_parts<RunWalk, Dim, kAny, true, false>(
+                               in, n, outs, totals, countiac, threads, scratch)
+                         : driver::search_in_parts<RunWalk, Dim, kAny, false, false>(
+                               in, n, outs, totals, countiac, threads, scratch);
+}
+
+template int search_runs_in_parts<1>(const SearchInput&, std::int64_t, const SearchOutput*,
+                                     std::int64_t*, int*, const SearchOptions&, SearchScratch&);
+template int search_runs_in_parts<2>(const SearchInput&, std::int64_t, const SearchOutput*,
+                                     std::int64_t*, int*, const SearchOptions&, SearchScratch&);
+template int search_runs_in_parts<3>(const SearchInput&, std::int64_t, const SearchOutput*,
+                                     std::int64_t*, int*, const SearchOptions&, SearchScratch&);
 template std::int64_t search_runs<1>(const SearchInput&, std::int64_t, const SearchOutput&, int*,
                                      const SearchOptions&, SearchScratch&);
 template std::int64_t search_runs<2>(const SearchInput&, std::int64_t, const SearchOutput&, int*,

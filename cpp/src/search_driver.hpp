@@ -225,6 +225,44 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
   return p.filled[p.team - 1];
 }
 
+// Each thread fills its own range into its own output (outs[t], from its start): there is no
+// offset to count and nothing to wait for, for outputs that are put in order afterwards
+// (canonical_rows.hpp). The ranges split the work evenly; they, and so the part each output
+// receives, depend only on the thread count. totals[t] = the pairs of range t (written up to
+// outs[t].capacity). Returns the number of parts.
+template <class Walk, int Dim, KernelType Kind, bool kUniform, bool kKernel>
+int search_in_parts(const SearchInput& in, std::int64_t n, const SearchOutput* outs,
+                    std::int64_t* totals, int* countiac, int threads, SearchScratch& scratch) {
+  using Writer = WriteSink<Dim, Kind, kUniform, kKernel, Walk::kRuns>;
+  const Isa isa = active_isa();
+  const bool stream = n >= kStreamingStoresMin;
+  if (threads <= 1 || n < kParallelSearchMin) {
+    Writer sink(in, outs[0], countiac, 0, stream);
+    scan_particles<Walk, Dim, kUniform>(isa, in, 0, n, sink);
+    sink.finish();
+    totals[0] = sink.k;
+    return 1;
+  }
+  Pipeline p = prepare(n, threads, scratch);
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = thread_index();
+    weigh_blocks<Walk, Dim>(in, p);
+#pragma omp single
+    split_ranges(p, team_size(), 0.0);
+    const std::int64_t begin = p.begins[t], stop = p.begins[t + 1];
+    int* counts = t == 0 ? countiac : p.priv + static_cast<std::size_t>(t - 1) * n;
+    if (t > 0) std::fill(counts + begin, counts + n, 0);
+    Writer sink(in, outs[t], counts, 0, stream);
+    scan_particles<Walk, Dim, kUniform>(isa, in, begin, stop, sink);
+    sink.finish();
+    totals[t] = sink.k;
+#pragma omp barrier
+    sum_counts(countiac, p, false);
+  }
+  return p.team;
+}
+
 template <class Walk, int Dim, KernelType Kind, bool kUniform, bool kKernel>
 std::int64_t search(const SearchInput& in, std::int64_t n, const SearchOutput& out, int* countiac,
                     const SearchOptions& o, SearchScratch& scratch) {

@@ -488,11 +488,12 @@ TEST(Order, Large3DJitteredLattice) {
   check_set(jittered(lattice_set(3, 29), 0.125, 0.2, 29), 2, "3-D jittered lattice", 200);
 }
 
-// More pairs than the capacity in any order: the status, niac = the required count, nothing
+// More pairs than the capacity, in either order: the status, niac = the required count, nothing
 // written past the capacity (guard cells), with kernel values and pairs only, on 1 and 2
 // threads, small and large (past the parallel and streaming thresholds, on 2 threads); then a
-// retry with room for every pair meets the contract.
-TEST(Order, CapacityOverflowInAnyOrder) {
+// retry with room for every pair meets the contract. The sets are shuffled, so the canonical
+// order comes from the any-order search and its rows (canonical_rows.hpp).
+TEST(Order, CapacityOverflowInEitherOrder) {
   struct Case {
     std::string what;
     PointSet s;
@@ -512,21 +513,34 @@ TEST(Order, CapacityOverflowInAnyOrder) {
                          required_pairs(finder, s, 1, {Order::kCanonical, 1, false}));
     expect_canonical(s, c, what + ", canonical");
     ASSERT_GT(c.niac, 10);
-    for (int threads : thread_counts) {
-      for (bool pairs_only : {false, true}) {
-        for (int capacity : {0, 1, c.niac / 2, c.niac - 1}) {
-          const std::string label = what + ", " + std::to_string(threads) + " thread(s)" +
-                                    (pairs_only ? ", pairs only" : "") + ", capacity " +
-                                    std::to_string(capacity) + " of " + std::to_string(c.niac);
-          const Result r = run(finder, s, 1, {Order::kAny, threads, pairs_only}, capacity, kGuard);
-          EXPECT_EQ(r.status, Status::kCapacityExceeded) << label;
-          EXPECT_EQ(r.niac, c.niac) << label;
-          EXPECT_EQ(finder.required_pairs(), c.niac) << label;
+    for (Order order : {Order::kAny, Order::kCanonical}) {
+      for (int threads : thread_counts) {
+        for (bool pairs_only : {false, true}) {
+          const std::string setting = what + ", " + name(order) + ", " + std::to_string(threads) +
+                                      " thread(s)" + (pairs_only ? ", pairs only" : "");
+          for (int capacity : {0, 1, c.niac / 2, c.niac - 1}) {
+            const std::string label = setting + ", capacity " + std::to_string(capacity) + " of " +
+                                      std::to_string(c.niac);
+            const Result r = run(finder, s, 1, {order, threads, pairs_only}, capacity, kGuard);
+            EXPECT_EQ(r.status, Status::kCapacityExceeded) << label;
+            EXPECT_EQ(r.niac, c.niac) << label;
+            EXPECT_EQ(finder.required_pairs(), c.niac) << label;
+            expect_guard_intact(s, r, label);
+          }
+          const Result r = run(finder, s, 1, {order, threads, pairs_only}, c.niac, kGuard);
+          const std::string label = setting + ": retry after the overflow";
+          if (order == Order::kCanonical) {
+            // The first niac entries (the rest are the guard).
+            ASSERT_EQ(r.status, Status::kOk) << label;
+            EXPECT_TRUE(std::equal(c.pi.begin(), c.pi.end(), r.pi.begin()) &&
+                        std::equal(c.pj.begin(), c.pj.end(), r.pj.begin()) &&
+                        r.countiac == c.countiac)
+                << label << ": not the canonical list";
+          } else {
+            expect_same_set(s, c, r, label);
+          }
           expect_guard_intact(s, r, label);
         }
-        const Result r = run(finder, s, 1, {Order::kAny, threads, pairs_only}, c.niac, kGuard);
-        expect_same_set(s, c, r, what + ": retry after the overflow");
-        expect_guard_intact(s, r, what + ": retry after the overflow");
       }
     }
   }

@@ -57,6 +57,16 @@ TEST(Simd, EveryInstructionSetMatchesOnALatticeAtTheCutoff) {
   expect_all_isas_agree(s, "lattice");
 }
 
+// Random positions (an index order unrelated to space, so the canonical order comes from the
+// any-order search and a sort of each row) with about 20 partners a particle: rows of every
+// length from 0 to past 16, the longest a vector register sorts.
+TEST(Simd, EveryInstructionSetMatchesOnADenseSetInRandomOrder) {
+  PointSet s = bgrid_test::random_box(2, 1500, 1.0, 0.035, 300);
+  expect_all_isas_agree(s, "dense 2-D uniform h");
+  bgrid_test::vary_h(s, 0.8, 1.2, 301);
+  expect_all_isas_agree(s, "dense 2-D variable h");
+}
+
 // The AVX-512 variant runs only where the CPU has it; elsewhere this says so in the test log
 // (a skipped test) instead of passing in silence.
 TEST(Simd, TheAvx512VariantRanHere) {

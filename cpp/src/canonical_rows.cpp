@@ -1,0 +1,324 @@
+// The canonical rows (canonical_rows.hpp): the pairs counted and placed per row, then each row
+// sorted and its record written.
+#include "canonical_rows.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <cstring>
+
+#include "parallel.hpp"
+#include "simd_isa.hpp"
+#include "stream_store.hpp"
+
+#if BGRID_X86_SIMD
+#include <immintrin.h>
+#endif
+
+namespace bgrid::detail {
+
+namespace {
+// Pairs prefetched ahead in place_rows.
+constexpr std::int64_t kAheadPairs = 32;
+}  // namespace
+
+void place_rows(int nparts, std::int64_t n, int threads, RowScratch& s, int* pair_j) {
+  std::int32_t* cursors = s.cursors.ensure(static_cast<std::size_t>(nparts) * n);
+  std::int32_t* start = s.row_start.ensure(n + 1);
+  std::int64_t* sums = s.sums.ensure(threads + 1);
+#pragma omp parallel num_threads(threads)
+  {
+    // Each part is counted, then placed, by one thread with its own row counts, so that no
+    // two threads write one counter. The counts of the parts before it in a row are where its
+    // pairs of that row go.
+    const int t = thread_index(), team = team_size();
+    for (int u = t; u < nparts; u += team) {
+      std::int32_t* mine = cursors + static_cast<std::size_t>(u) * n;
+      std::fill(mine, mine + n, 0);
+      const int* si = s.parts[u].pair_i.data();
+      const std::int64_t pairs = s.parts[u].pairs;
+      // The counters and the rows are at scattered places: they are prefetched well ahead, so
+      // that many misses are in flight at once.
+      for (std::int64_t k = 0; k < pairs; ++k) {
+        if (k + kAheadPairs < pairs) __builtin_prefetch(mine + si[k + kAheadPairs] - 1, 1);
+        ++mine[si[k] - 1];
+      }
+    }
+#pragma omp barrier
+    std::int64_t i0, i1;
+    split_range(n, team, t, i0, i1);
+    std::int64_t sum = 0;
+    for (std::int64_t i = i0; i < i1; ++i)
+      for (int u = 0; u < nparts; ++u) sum += cursors[static_cast<std::size_t>(u) * n + i];
+    sums[t + 1] = sum;
+#pragma omp barrier
+#pragma omp single
+    {
+      sums[0] = 0;
+      for (int u = 0; u < team; ++u) sums[u + 1] += sums[u];
+    }
+    // The pair count fits an int, so every position does.
+    auto at = static_cast<std::int32_t>(sums[t]);
+    for (std::int64_t i = i0; i < i1; ++i) {
+      start[i] = at;
+      for (int u = 0; u < nparts; ++u) {
+        std::int32_t& c = cursors[static_cast<std::size_t>(u) * n + i];
+        const std::int32_t here = c;
+        c = at;
+        at += here;
+      }
+    }
+    if (t == team - 1) start[n] = at;
+#pragma omp barrier
+    for (int u = t; u < nparts; u += team) {
+      std::int32_t* mine = cursors + static_cast<std::size_t>(u) * n;
+      const int* si = s.parts[u].pair_i.data();
+      const int* sj = s.parts[u].pair_j.data();
+      const std::int64_t pairs = s.parts[u].pairs;
+      for (std::int64_t k = 0; k < pairs; ++k) {
+        if (k + 2 * kAheadPairs < pairs) __builtin_prefetch(mine + si[k + 2 * kAheadPairs] - 1, 1);
+        if (k + kAheadPairs < pairs) __builtin_prefetch(pair_j + mine[si[k + kAheadPairs] - 1], 1);
+        pair_j[mine[si[k] - 1]++] = sj[k];
+      }
+    }
+  }
+}
+
+namespace {
+
+// Rows are short (a few partners). A row that fits a vector register is sorted in it, by odd-even
+// transposition: `len` rounds of compare-exchange between neighbouring lanes (alternately the
+// pairs from lane 0 and from lane 1) sort len values, and the lanes past the row hold INT_MAX,
+// which never moves below a partner. No branch depends on the data: an insertion sort of
+// random partners mispredicts at about every other step (on the shuffled 1000^2 lattice it took
+// a third of the row pass). Longer rows (a dense clump) are sorted by insertion, or by std::sort
+// when long.
+constexpr int kInsertionSortMax = 32;
+// The partners' coordinates are prefetched this many rows ahead.
+constexpr std::int64_t kAheadRows = 16;
+
+inline void sort_row_generic(int* row, int len) {
+  if (len > kInsertionSortMax) {
+    std::sort(row, row + len);
+    return;
+  }
+  for (int a = 1; a < len; ++a) {
+    const int v = row[a];
+    int b = a;
+    for (; b > 0 && row[b - 1] > v; --b) row[b] = row[b - 1];
+    row[b] = v;
+  }
+}
+
+#if BGRID_X86_SIMD
+BGRID_TARGET_AVX2 inline void sort_row_avx2(int* row, int len) {
+  if (len > 8) return sort_row_generic(row, len);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i live = _mm256_cmpgt_epi32(_mm256_set1_epi32(len), lane);
+  __m256i v =
+      _mm256_blendv_epi8(_mm256_set1_epi32(INT_MAX), _mm256_maskload_epi32(row, live), live);
+  const __m256i even = _mm256_setr_epi32(1, 0, 3, 2, 5, 4, 7, 6);
+  const __m256i odd = _mm256_setr_epi32(0, 2, 1, 4, 3, 6, 5, 7);
+  for (int r = 0; r < len; ++r) {
+    const __m256i w = _mm256_permutevar8x32_epi32(v, (r & 1) != 0 ? odd : even);
+    const __m256i lo = _mm256_min_epi32(v, w), hi = _mm256_max_epi32(v, w);
+    // The upper lane of each pair takes the larger value: lanes 1, 3, .. or 2, 4, ...
+    v = (r & 1) != 0 ? _mm256_blend_epi32(lo, hi, 0x54) : _mm256_blend_epi32(lo, hi, 0xAA);
+  }
+  _mm256_maskstore_epi32(row, live, v);
+}
+
+BGRID_TARGET_AVX512 inline void sort_row_avx512(int* row, int len) {
+  if (len > 16) return sort_row_generic(row, len);
+  const auto live = static_cast<__mmask16>((1u << len) - 1);
+  __m512i v = _mm512_mask_loadu_epi32(_mm512_set1_epi32(INT_MAX), live, row);
+  const __m512i even = _mm512_setr_epi32(1, 0, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10, 13, 12, 15, 14);
+  const __m512i odd = _mm512_setr_epi32(0, 2, 1, 4, 3, 6, 5, 8, 7, 10, 9, 12, 11, 14, 13, 15);
+  // The zero-masked forms with a full mask are the plain operations; GCC 12's plain forms start
+  // from an undefined vector, which -Wmaybe-uninitialized reports here.
+  for (int r = 0; r < len; ++r) {
+    const bool o = (r & 1) != 0;
+    const __m512i w = _mm512_maskz_permutexvar_epi32(0xFFFF, o ? odd : even, v);
+    v = _mm512_mask_max_epi32(_mm512_maskz_min_epi32(0xFFFF, v, w), o ? 0x5554 : 0xAAAA, v, w);
+  }
+  _mm512_mask_storeu_epi32(row, live, v);
+}
+
+#endif
+
+template <Isa I>
+inline void sort_row(int* row, int len) {
+#if BGRID_X86_SIMD
+  if constexpr (I == Isa::kAvx512) return sort_row_avx512(row, len);
+  if constexpr (I == Isa::kAvx2) return sort_row_avx2(row, len);
+#endif
+  sort_row_generic(row, len);
+}
+
+// The first row of thread t of `team`: the rows are split at about equal pair counts.
+inline std::int64_t first_row(const std::int32_t* row_start, std::int64_t n, int team, int t) {
+  if (t == 0) return 0;
+  if (t == team) return n;
+  const std::int64_t total = row_start[n];
+  const std::int64_t target = total * t / team;
+  return std::lower_bound(row_start, row_start + n, target) - row_start;
+}
+
+// Rows [r0, r1): sorted, and their pair_i, w and dwdx written from row_start[r0] on, a batch at
+// a time, with the kernel of the search's sink (pair_search.hpp).
+template <Isa I, int Dim, KernelType Kind, bool kUniform>
+inline void fill_range(const double* x, const double* h, double h0, std::int64_t r0,
+                       std::int64_t r1, const std::int32_t* row_start, bool stream,
+                       const SearchOutput& out) {
+  SearchInput in;
+  in.h0 = h0;
+  WriteSink<Dim, Kind, kUniform, true> sink(in, out, nullptr, 0, stream);
+  Batch<Dim> b;
+  std::int64_t k = row_start[r0];
+  const auto flush = [&]() {
+    const int m = b.m;
+    sink.need_factors(m);
+    if (stream) {
+      alignas(64) double w[kBatchRoom], dwdx[Dim * kBatchRoom];
+      stream_copy_isa<I>(out.pair_i + k, b.i, m);
+      sink.template evaluate<I>(b, m, w, dwdx, true);
+      stream_copy_isa<I>(out.w + k, w, m);
+      stream_copy_isa<I>(out.dwdx + k * Dim, dwdx, m * Dim);
+    } else {
+      std::memcpy(out.pair_i + k, b.i, sizeof(int) * m);
+      sink.template evaluate<I>(b, m, out.w + k, out.dwdx + k * Dim, false);
+    }
+    k += m;
+    b.m = 0;
+  };
+  const int* pj = out.pair_j;
+  for (std::int64_t i = r0; i < r1; ++i) {
+    if (i + kAheadRows < r1) {
+      for (std::int32_t q = row_start[i + kAheadRows]; q < row_start[i + kAheadRows + 1]; ++q) {
+        const std::int64_t j = pj[q] - 1;
+        __builtin_prefetch(x + j * Dim);
+        if constexpr (!kUniform) __builtin_prefetch(h + j);
+      }
+    }
+    const std::int32_t s = row_start[i], e = row_start[i + 1];
+    double xi[Dim];
+    for (int d = 0; d < Dim; ++d) xi[d] = x[i * Dim + d];
+    const double hi = kUniform ? 0.0 : h[i];
+    sort_row<I>(out.pair_j + s, e - s);
+    for (std::int32_t q = s; q < e; ++q) {
+      if (b.m == kBatch) flush();
+      const std::int64_t j = pj[q] - 1;
+      const int m = b.m;
+      double dx[Dim];
+      b.r2[m] = squared_distance<Dim>(xi, x + j * Dim, dx);
+      for (int d = 0; d < Dim; ++d) b.dx[d][m] = dx[d];
+      if constexpr (!kUniform) b.hbar[m] = (hi + h[j]) * 0.5;
+      b.i[m] = static_cast<int>(i + 1);
+      b.m = m + 1;
+    }
+  }
+  if (b.m > 0) flush();
+}
+
+// One entry point per instruction set, as for the search (search_driver.hpp).
+template <int Dim, KernelType Kind, bool kUniform>
+BGRID_FLATTEN void fill_generic(const double* x, const double* h, double h0, std::int64_t r0,
+                                std::int64_t r1, const std::int32_t* row_start, bool stream,
+                                const SearchOutput& out) {
+  fill_range<Isa::kGeneric, Dim, Kind, kUniform>(x, h, h0, r0, r1, row_start, stream, out);
+}
+#if BGRID_X86_SIMD
+template <int Dim, KernelType Kind, bool kUniform>
+BGRID_FLATTEN BGRID_TARGET_AVX2 void fill_avx2(const double* x, const double* h, double h0,
+                                               std::int64_t r0, std::int64_t r1,
+                                               const std::int32_t* row_start, bool stream,
+                                               const SearchOutput& out) {
+  fill_range<Isa::kAvx2, Dim, Kind, kUniform>(x, h, h0, r0, r1, row_start, stream, out);
+}
+template <int Dim, KernelType Kind, bool kUniform>
+BGRID_FLATTEN BGRID_TARGET_AVX512 void fill_avx512(const double* x, const double* h, double h0,
+                                                   std::int64_t r0, std::int64_t r1,
+                                                   const std::int32_t* row_start, bool stream,
+                                                   const SearchOutput& out) {
+  fill_range<Isa::kAvx512, Dim, Kind, kUniform>(x, h, h0, r0, r1, row_start, stream, out);
+}
+#endif
+
+template <int Dim, KernelType Kind, bool kUniform>
+void fill_kernel(const double* x, const double* h, double h0, std::int64_t n,
+                 const std::int32_t* row_start, int parts, bool stream, const SearchOutput& out) {
+  const Isa isa = active_isa();
+#pragma omp parallel num_threads(parts)
+  {
+    const int t = thread_index(), team = team_size();
+    const std::int64_t r0 = first_row(row_start, n, team, t);
+    const std::int64_t r1 = first_row(row_start, n, team, t + 1);
+    if (r0 < r1) {
+#if BGRID_X86_SIMD
+      if (isa == Isa::kAvx512) {
+        fill_avx512<Dim, Kind, kUniform>(x, h, h0, r0, r1, row_start, stream, out);
+      } else if (isa == Isa::kAvx2) {
+        fill_avx2<Dim, Kind, kUniform>(x, h, h0, r0, r1, row_start, stream, out);
+      } else {
+        fill_generic<Dim, Kind, kUniform>(x, h, h0, r0, r1, row_start, stream, out);
+      }
+#else
+      (void)isa;
+      fill_generic<Dim, Kind, kUniform>(x, h, h0, r0, r1, row_start, stream, out);
+#endif
+    }
+    if (stream) stream_fence();
+  }
+}
+
+template <int Dim, KernelType Kind>
+void fill_values(const double* x, const double* h, double h0, std::int64_t n,
+                 const std::int32_t* row_start, int parts, bool stream, const SearchOutput& out) {
+  if (h == nullptr) {
+    fill_kernel<Dim, Kind, true>(x, h, h0, n, row_start, parts, stream, out);
+  } else {
+    fill_kernel<Dim, Kind, false>(x, h, h0, n, row_start, parts, stream, out);
+  }
+}
+
+// Pairs only: the rows sorted and pair_i written.
+void fill_pairs(std::int64_t n, const std::int32_t* row_start, int parts, const SearchOutput& out) {
+#pragma omp parallel num_threads(parts)
+  {
+    const int t = thread_index(), team = team_size();
+    const std::int64_t r0 = first_row(row_start, n, team, t);
+    const std::int64_t r1 = first_row(row_start, n, team, t + 1);
+    for (std::int64_t i = r0; i < r1; ++i) {
+      const std::int32_t s = row_start[i], e = row_start[i + 1];
+      sort_row_generic(out.pair_j + s, e - s);
+      std::fill(out.pair_i + s, out.pair_i + e, static_cast<int>(i + 1));
+    }
+  }
+}
+
+}  // namespace
+
+template <int Dim>
+void fill_rows(const double* x, const double* h, double h0, KernelType kind, bool kernel,
+               std::int64_t n, const std::int32_t* row_start, int parts, bool stream,
+               const SearchOutput& out) {
+  if (row_start[n] == 0) return;
+  if (!kernel) return fill_pairs(n, row_start, parts, out);
+  switch (kind) {
+    case KernelType::kCubicSpline:
+      return fill_values<Dim, KernelType::kCubicSpline>(x, h, h0, n, row_start, parts, stream, out);
+    case KernelType::kGaussian:
+      return fill_values<Dim, KernelType::kGaussian>(x, h, h0, n, row_start, parts, stream, out);
+    case KernelType::kQuinticSpline:
+      break;
+  }
+  fill_values<Dim, KernelType::kQuinticSpline>(x, h, h0, n, row_start, parts, stream, out);
+}
+
+template void fill_rows<1>(const double*, const double*, double, KernelType, bool, std::int64_t,
+                           const std::int32_t*, int, bool, const SearchOutput&);
+template void fill_rows<2>(const double*, const double*, double, KernelType, bool, std::int64_t,
+                           const std::int32_t*, int, bool, const SearchOutput&);
+template void fill_rows<3>(const double*, const double*, double, KernelType, bool, std::int64_t,
+                           const std::int32_t*, int, bool, const SearchOutput&);
+
+}  // namespace bgrid::detail
