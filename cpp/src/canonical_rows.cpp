@@ -18,7 +18,7 @@ namespace bgrid::detail {
 
 namespace {
 // Pairs prefetched ahead in place_rows.
-constexpr std::int64_t kAheadPairs = 32;
+constexpr std::int64_t kAheadPairs = 64;
 }  // namespace
 
 void place_rows(int nparts, std::int64_t n, int threads, RowScratch& s, int* pair_j) {
@@ -85,21 +85,22 @@ void place_rows(int nparts, std::int64_t n, int threads, RowScratch& s, int* pai
 
 namespace {
 
-// Rows are short (a few partners). A row that fits a vector register is sorted in it, by odd-even
-// transposition: `len` rounds of compare-exchange between neighbouring lanes (alternately the
-// pairs from lane 0 and from lane 1) sort len values, and the lanes past the row hold INT_MAX,
-// which never moves below a partner. No branch depends on the data: an insertion sort of
-// random partners mispredicts at about every other step (on the shuffled 1000^2 lattice it took
-// a third of the row pass). Longer rows (a dense clump) are sorted by insertion, or by std::sort
-// when long.
+// Rows are short (a few partners). A row that fits one or two vector registers (8 lanes with
+// AVX2, 16 or 32 with AVX-512) is sorted there, by odd-even transposition: `len` rounds of
+// compare-exchange between neighbouring lanes (alternately the pairs from lane 0 and from lane
+// 1) sort len values, and the lanes past the row hold INT_MAX, which never moves below a
+// partner. No branch depends on the data: an insertion sort of random partners mispredicts at
+// about every other step (on the shuffled 1000^2 lattice it took a third of the row pass, and
+// the rows of 17 to 32 of the shuffled cluster took an eighth). Longer rows (a dense clump) are
+// sorted by insertion, or by std::sort when long.
 constexpr int kInsertionSortMax = 32;
 // The partners' coordinates are prefetched this many rows ahead.
 constexpr std::int64_t kAheadRows = 16;
 
-inline void sort_row_generic(int* row, int len) {
+inline const int* sort_row_generic(int* row, int len) {
   if (len > kInsertionSortMax) {
     std::sort(row, row + len);
-    return;
+    return row;
   }
   for (int a = 1; a < len; ++a) {
     const int v = row[a];
@@ -107,10 +108,11 @@ inline void sort_row_generic(int* row, int len) {
     for (; b > 0 && row[b - 1] > v; --b) row[b] = row[b - 1];
     row[b] = v;
   }
+  return row;
 }
 
 #if BGRID_X86_SIMD
-BGRID_TARGET_AVX2 inline void sort_row_avx2(int* row, int len) {
+BGRID_TARGET_AVX2 inline const int* sort_row_avx2(int* row, int len, int* local) {
   if (len > 8) return sort_row_generic(row, len);
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256i live = _mm256_cmpgt_epi32(_mm256_set1_epi32(len), lane);
@@ -125,10 +127,48 @@ BGRID_TARGET_AVX2 inline void sort_row_avx2(int* row, int len) {
     v = (r & 1) != 0 ? _mm256_blend_epi32(lo, hi, 0x54) : _mm256_blend_epi32(lo, hi, 0xAA);
   }
   _mm256_maskstore_epi32(row, live, v);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(local), v);
+  return local;
 }
 
-BGRID_TARGET_AVX512 inline void sort_row_avx512(int* row, int len) {
-  if (len > 16) return sort_row_generic(row, len);
+// 17 to 32 partners in two registers, a (values 0-15) and b (16-31): the rounds from lane 1 pair
+// a's lane 15 with b's lane 0 across the two.
+BGRID_TARGET_AVX512 inline const int* sort_row32_avx512(int* row, int len, int* local) {
+  const auto live = static_cast<__mmask16>((1u << (len - 16)) - 1);
+  __m512i a = _mm512_loadu_si512(row);
+  __m512i b = _mm512_mask_loadu_epi32(_mm512_set1_epi32(INT_MAX), live, row + 16);
+  const __m512i even = _mm512_setr_epi32(1, 0, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10, 13, 12, 15, 14);
+  // Indices into (a, b) for _mm512_permutex2var_epi32: 0-15 in a, 16-31 in b.
+  const __m512i odd_a = _mm512_setr_epi32(0, 2, 1, 4, 3, 6, 5, 8, 7, 10, 9, 12, 11, 14, 13, 16);
+  const __m512i odd_b =
+      _mm512_setr_epi32(15, 18, 17, 20, 19, 22, 21, 24, 23, 26, 25, 28, 27, 30, 29, 31);
+  for (int r = 0; r < len; ++r) {
+    __m512i wa, wb;
+    __mmask16 max_a, max_b;
+    if ((r & 1) == 0) {
+      wa = _mm512_maskz_permutexvar_epi32(0xFFFF, even, a);
+      wb = _mm512_maskz_permutexvar_epi32(0xFFFF, even, b);
+      max_a = max_b = 0xAAAA;
+    } else {
+      wa = _mm512_maskz_permutex2var_epi32(0xFFFF, a, odd_a, b);
+      wb = _mm512_maskz_permutex2var_epi32(0xFFFF, a, odd_b, b);
+      max_a = 0x5554;  // lane 15 is the lower of its pair with b's lane 0
+      max_b = 0x5555;  // lane 0 is the upper of that pair
+    }
+    const __m512i na = _mm512_mask_max_epi32(_mm512_maskz_min_epi32(0xFFFF, a, wa), max_a, a, wa);
+    b = _mm512_mask_max_epi32(_mm512_maskz_min_epi32(0xFFFF, b, wb), max_b, b, wb);
+    a = na;
+  }
+  _mm512_storeu_si512(row, a);
+  _mm512_mask_storeu_epi32(row + 16, live, b);
+  _mm512_store_si512(local, a);
+  _mm512_store_si512(local + 16, b);
+  return local;
+}
+
+BGRID_TARGET_AVX512 inline const int* sort_row_avx512(int* row, int len, int* local) {
+  if (len > 32) return sort_row_generic(row, len);
+  if (len > 16) return sort_row32_avx512(row, len, local);
   const auto live = static_cast<__mmask16>((1u << len) - 1);
   __m512i v = _mm512_mask_loadu_epi32(_mm512_set1_epi32(INT_MAX), live, row);
   const __m512i even = _mm512_setr_epi32(1, 0, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10, 13, 12, 15, 14);
@@ -141,17 +181,24 @@ BGRID_TARGET_AVX512 inline void sort_row_avx512(int* row, int len) {
     v = _mm512_mask_max_epi32(_mm512_maskz_min_epi32(0xFFFF, v, w), o ? 0x5554 : 0xAAAA, v, w);
   }
   _mm512_mask_storeu_epi32(row, live, v);
+  _mm512_store_si512(local, v);
+  return local;
 }
 
 #endif
 
+// Sorts a row in place and returns where to read the sorted values: a vector-sorted row also
+// leaves them in `local` (64-byte aligned, room for 32), stored whole. Reading them back from the
+// row would stall: a load cannot take its value from an earlier masked store still in flight,
+// and waits for it to reach the cache.
 template <Isa I>
-inline void sort_row(int* row, int len) {
+inline const int* sort_row(int* row, int len, int* local) {
 #if BGRID_X86_SIMD
-  if constexpr (I == Isa::kAvx512) return sort_row_avx512(row, len);
-  if constexpr (I == Isa::kAvx2) return sort_row_avx2(row, len);
+  if constexpr (I == Isa::kAvx512) return sort_row_avx512(row, len, local);
+  if constexpr (I == Isa::kAvx2) return sort_row_avx2(row, len, local);
 #endif
-  sort_row_generic(row, len);
+  (void)local;
+  return sort_row_generic(row, len);
 }
 
 // The first row of thread t of `team`: the rows are split at about equal pair counts.
@@ -191,6 +238,7 @@ inline void fill_range(const double* x, const double* h, double h0, std::int64_t
     b.m = 0;
   };
   const int* pj = out.pair_j;
+  alignas(64) int local[32];
   for (std::int64_t i = r0; i < r1; ++i) {
     if (i + kAheadRows < r1) {
       for (std::int32_t q = row_start[i + kAheadRows]; q < row_start[i + kAheadRows + 1]; ++q) {
@@ -203,10 +251,10 @@ inline void fill_range(const double* x, const double* h, double h0, std::int64_t
     double xi[Dim];
     for (int d = 0; d < Dim; ++d) xi[d] = x[i * Dim + d];
     const double hi = kUniform ? 0.0 : h[i];
-    sort_row<I>(out.pair_j + s, e - s);
-    for (std::int32_t q = s; q < e; ++q) {
+    const int* sorted = sort_row<I>(out.pair_j + s, e - s, local);
+    for (std::int32_t q = 0; q < e - s; ++q) {
       if (b.m == kBatch) flush();
-      const std::int64_t j = pj[q] - 1;
+      const std::int64_t j = sorted[q] - 1;
       const int m = b.m;
       double dx[Dim];
       b.r2[m] = squared_distance<Dim>(xi, x + j * Dim, dx);
