@@ -51,8 +51,8 @@ bool plan_run_grid(int dim, const Bounds& bounds, double reach, std::int64_t max
 /**
  * Whether the caller's numbering of the n particles x(Dim, n) follows space on the planned grid
  * `g`: whether, in a sample of a few thousand, most particles lie in the same cell as the next
- * one or in a neighbouring cell. Decides between the canonical searches (the
- * caller's order, or any order then rows: canonical_rows.hpp).
+ * one or in a neighbouring cell. Decides between the canonical searches (in the caller's order
+ * on the bounding grid, or in any order and then by rows: canonical_rows.hpp).
  */
 template <int Dim>
 bool index_order_is_local(const double* x, std::int64_t n, const Bounds& bounds, const RunGrid& g);
