@@ -106,6 +106,7 @@ inline std::int64_t count_body(const SearchInput& in, std::int64_t i0, std::int6
 template <int Dim, KernelType Kind, bool kUniform, bool kKernel, bool kRuns = false>
 struct WriteSink {
   using Kernel = LiuKernel<Dim, Kind>;
+  static constexpr bool kValues = kKernel;  // whether the batches need dx, r2 and hbar
   const SearchInput& in;
   const SearchOutput& out;
   int* countiac;

@@ -53,7 +53,7 @@ inline std::int64_t run_candidates(const std::int64_t* lo, const std::int64_t* h
 }
 
 /// The portable test of the run [p, stop) against particle a (see filter_generic).
-template <int Dim, bool kUniform, bool kStore = true>
+template <int Dim, bool kUniform, bool kStore = true, bool kValues = true>
 inline void run_filter_generic(const SearchInput& in, std::int32_t a, const double* xa, double ha,
                                std::int64_t p, std::int64_t stop, Batch<Dim>& b, int* counts) {
   int m = b.m;
@@ -75,9 +75,11 @@ inline void run_filter_generic(const SearchInput& in, std::int32_t a, const doub
       const bool swap = ia > ip;
       b.i[m] = (swap ? ip : ia) + 1;
       b.j[m] = (swap ? ia : ip) + 1;
-      for (int d = 0; d < Dim; ++d) b.dx[d][m] = swap ? 0.0 - dx[d] : dx[d];
-      b.r2[m] = r2;
-      if constexpr (!kUniform) b.hbar[m] = hbar;
+      if constexpr (kValues) {
+        for (int d = 0; d < Dim; ++d) b.dx[d][m] = swap ? 0.0 - dx[d] : dx[d];
+        b.r2[m] = r2;
+        if constexpr (!kUniform) b.hbar[m] = hbar;
+      }
       counts[p] += ok ? 1 : 0;
     }
     m += ok ? 1 : 0;
@@ -89,7 +91,7 @@ inline void run_filter_generic(const SearchInput& in, std::int32_t a, const doub
 
 /// Four candidates at a time (see filter_avx2); the lanes past the run take a's own coordinates
 /// and h, so that they compute dx = 0 and raise nothing.
-template <int Dim, bool kUniform, bool kStore = true>
+template <int Dim, bool kUniform, bool kStore = true, bool kValues = true>
 BGRID_TARGET_AVX2 inline void run_filter_avx2(const SearchInput& in, std::int32_t a,
                                               const double* xa, double ha, std::int64_t p,
                                               std::int64_t stop, Batch<Dim>& b, int* counts) {
@@ -144,9 +146,11 @@ BGRID_TARGET_AVX2 inline void run_filter_avx2(const SearchInput& in, std::int32_
                        _mm_shuffle_epi8(_mm_add_epi32(_mm_min_epi32(va_id, id), one), pack));
       _mm_storeu_si128(reinterpret_cast<__m128i*>(b.j + m),
                        _mm_shuffle_epi8(_mm_add_epi32(_mm_max_epi32(va_id, id), one), pack));
-      for (int k = 0; k < Dim; ++k)
-        d[k] = _mm256_blendv_pd(d[k], _mm256_sub_pd(zero, d[k]), swap64);
-      store_packed_avx2<Dim, kUniform>(b, m, mask, d, r2, hbar);
+      if constexpr (kValues) {
+        for (int k = 0; k < Dim; ++k)
+          d[k] = _mm256_blendv_pd(d[k], _mm256_sub_pd(zero, d[k]), swap64);
+        store_packed_avx2<Dim, kUniform>(b, m, mask, d, r2, hbar);
+      }
     }
     m += __builtin_popcount(static_cast<unsigned>(mask));
   }
@@ -155,7 +159,7 @@ BGRID_TARGET_AVX2 inline void run_filter_avx2(const SearchInput& in, std::int32_
 
 /// Eight candidates at a time, with masked loads for the last ones and compresses for the
 /// accepted.
-template <int Dim, bool kUniform, bool kStore = true>
+template <int Dim, bool kUniform, bool kStore = true, bool kValues = true>
 BGRID_TARGET_AVX512 inline void run_filter_avx512(const SearchInput& in, std::int32_t a,
                                                   const double* xa, double ha, std::int64_t p,
                                                   std::int64_t stop, Batch<Dim>& b, int* counts) {
@@ -198,11 +202,13 @@ BGRID_TARGET_AVX512 inline void run_filter_avx512(const SearchInput& in, std::in
       _mm256_storeu_si256(
           reinterpret_cast<__m256i*>(b.j + m),
           _mm256_maskz_compress_epi32(ok, _mm256_add_epi32(_mm256_max_epi32(va_id, id), one)));
-      for (int k = 0; k < Dim; ++k)
-        _mm512_storeu_pd(b.dx[k] + m,
-                         _mm512_maskz_compress_pd(ok, _mm512_mask_sub_pd(d[k], swap, zero, d[k])));
-      _mm512_storeu_pd(b.r2 + m, _mm512_maskz_compress_pd(ok, r2));
-      if constexpr (!kUniform) _mm512_storeu_pd(b.hbar + m, _mm512_maskz_compress_pd(ok, hbar));
+      if constexpr (kValues) {
+        for (int k = 0; k < Dim; ++k)
+          _mm512_storeu_pd(b.dx[k] + m, _mm512_maskz_compress_pd(
+                                            ok, _mm512_mask_sub_pd(d[k], swap, zero, d[k])));
+        _mm512_storeu_pd(b.r2 + m, _mm512_maskz_compress_pd(ok, r2));
+        if constexpr (!kUniform) _mm512_storeu_pd(b.hbar + m, _mm512_maskz_compress_pd(ok, hbar));
+      }
     }
     m += __builtin_popcount(static_cast<unsigned>(ok));
   }
@@ -211,20 +217,21 @@ BGRID_TARGET_AVX512 inline void run_filter_avx512(const SearchInput& in, std::in
 
 #endif  // BGRID_X86_SIMD
 
-/// The run test of instruction set I (kStore false: count only).
-template <Isa I, int Dim, bool kUniform, bool kStore = true>
+/// The run test of instruction set I (kStore false: count only; kValues false: the pairs and
+/// the counts without dx, r2 and hbar, for a sink that evaluates no kernel).
+template <Isa I, int Dim, bool kUniform, bool kStore = true, bool kValues = true>
 inline void run_filter(const SearchInput& in, std::int32_t a, const double* xa, double ha,
                        std::int64_t p, std::int64_t stop, Batch<Dim>& b, int* counts) {
 #if BGRID_X86_SIMD
   if constexpr (I == Isa::kAvx512) {
-    run_filter_avx512<Dim, kUniform, kStore>(in, a, xa, ha, p, stop, b, counts);
+    run_filter_avx512<Dim, kUniform, kStore, kValues>(in, a, xa, ha, p, stop, b, counts);
   } else if constexpr (I == Isa::kAvx2) {
-    run_filter_avx2<Dim, kUniform, kStore>(in, a, xa, ha, p, stop, b, counts);
+    run_filter_avx2<Dim, kUniform, kStore, kValues>(in, a, xa, ha, p, stop, b, counts);
   } else {
-    run_filter_generic<Dim, kUniform, kStore>(in, a, xa, ha, p, stop, b, counts);
+    run_filter_generic<Dim, kUniform, kStore, kValues>(in, a, xa, ha, p, stop, b, counts);
   }
 #else
-  run_filter_generic<Dim, kUniform, kStore>(in, a, xa, ha, p, stop, b, counts);
+  run_filter_generic<Dim, kUniform, kStore, kValues>(in, a, xa, ha, p, stop, b, counts);
 #endif
 }
 
@@ -250,13 +257,14 @@ inline void run_scan_body(const SearchInput& in, std::int64_t i0, std::int64_t i
     std::int64_t accepted = -b.m;  // pairs of a: the batch growth, across flushes
     for (int r = 0; r < runs; ++r) {
       if (candidates <= kBatch) {
-        run_filter<I, Dim, kUniform>(in, static_cast<std::int32_t>(a), xa, ha, lo[r], hi[r], b,
-                                     counts);
+        run_filter<I, Dim, kUniform, true, Sink::kValues>(in, static_cast<std::int32_t>(a), xa, ha,
+                                                          lo[r], hi[r], b, counts);
         continue;
       }
       for (std::int64_t p = lo[r]; p < hi[r];) {
         const std::int64_t stop = std::min<std::int64_t>(hi[r], p + (kBatch - b.m));
-        run_filter<I, Dim, kUniform>(in, static_cast<std::int32_t>(a), xa, ha, p, stop, b, counts);
+        run_filter<I, Dim, kUniform, true, Sink::kValues>(in, static_cast<std::int32_t>(a), xa, ha,
+                                                          p, stop, b, counts);
         p = stop;
         if (b.m == kBatch) {
           accepted += b.m;
