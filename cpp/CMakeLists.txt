@@ -10,6 +10,7 @@ add_library(bgrid_objects OBJECT
   src/bounding_grid.cpp
   src/canonical_rows.cpp
   src/pair_finder.cpp
+  src/output_slots.cpp
   src/pipelined_search.cpp
   src/run_grid.cpp
   src/run_search.cpp

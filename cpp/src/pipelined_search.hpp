@@ -10,18 +10,25 @@
 
 #include "bgrid/kernel.hpp"
 #include "buffer.hpp"
+#include "output_slots.hpp"
 #include "pair_search.hpp"
 
 namespace bgrid::detail {
 
 /// The scratch space of the parallel search; it persists in the finder so that calls reuse it.
 struct SearchScratch {
-  Buffer<int> private_counts;        // per thread after the first: its countiac contributions
-  Buffer<std::int64_t> block_pairs;  // block weights, then the ranges of the threads
+  Buffer<int> private_counts;         // per thread after the first: its countiac contributions
+  Buffer<std::int64_t> block_pairs;   // block weights, then the ranges of the threads
+  Buffer<double> block_estimates;     // per block: its expected pairs (the any-order slots)
+  Buffer<OutputSlot> slots;           // per chunk: its slot of the output (any order)
+  Buffer<std::int64_t> chunk_bounds;  // the chunks' first blocks (any order)
   std::unique_ptr<std::atomic<std::int64_t>[]> published;  // per thread: a position, -1 until known
   int published_size = 0;
 
-  std::size_t bytes() const { return private_counts.bytes() + block_pairs.bytes(); }
+  std::size_t bytes() const {
+    return private_counts.bytes() + block_pairs.bytes() + block_estimates.bytes() + slots.bytes() +
+           chunk_bounds.bytes();
+  }
 };
 
 /// What a search computes, besides the pair set: the kernel, the h form and the outputs.

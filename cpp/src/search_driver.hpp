@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <atomic>
 
+#include "output_slots.hpp"
 #include "parallel.hpp"
 #include "pipelined_search.hpp"
 #include "simd_isa.hpp"
@@ -263,19 +264,159 @@ int search_in_parts(const SearchInput& in, std::int64_t n, const SearchOutput* o
   return p.team;
 }
 
+// The parallel any-order search estimates its slots from the exact pairs of one particle in
+// kSampleEvery of each block, taken as kSampleStretches contiguous stretches spread over it:
+// stretches, so that a periodic arrangement (such as the places of a lattice's particles in
+// their cells) is sampled in proportion; spread, so that a density that changes across the
+// block is too.
+constexpr std::int64_t kSampleEvery = 16;
+constexpr std::int64_t kSampleStretches = 8;
+
+// estimate[b] = the expected pairs of block b, from stretches of its particles counted exactly.
+// A worksharing loop of the calling team.
+template <class Walk, int Dim, bool kUniform>
+void estimate_blocks(Isa isa, const SearchInput& in, const Pipeline& p, double* estimate) {
+#pragma omp for schedule(static)
+  for (std::int64_t b = 0; b < p.blocks; ++b) {
+    std::int64_t i0, i1;
+    split_range(p.n, static_cast<int>(p.blocks), static_cast<int>(b), i0, i1);
+    const std::int64_t size = i1 - i0;
+    const std::int64_t stretch =
+        std::max<std::int64_t>(1, size / (kSampleEvery * kSampleStretches));
+    std::int64_t pairs = 0, sampled = 0;
+    for (std::int64_t s = 0; s < kSampleStretches; ++s) {
+      const std::int64_t a = i0 + s * size / kSampleStretches;
+      const std::int64_t e = std::min(i1, a + stretch);
+      if (a >= e) continue;
+      pairs += count_pairs<Walk, Dim, kUniform>(isa, in, a, e);
+      sampled += e - a;
+    }
+    estimate[b] = sampled > 0 ? static_cast<double>(pairs) * static_cast<double>(size) /
+                                    static_cast<double>(sampled)
+                              : 0.0;
+  }
+}
+
+// The pairs of particles [i0, i1) once more, the first `skip` of them left out, written from
+// position k of `out`; counted into `junk`, whose entries [i0, n) must hold small values.
+template <class Walk, int Dim, KernelType Kind, bool kUniform, bool kKernel>
+void search_again(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1,
+                  std::int64_t skip, std::int64_t k, const SearchOutput& out, int* junk) {
+  SlotSink<Dim, Kind, kUniform, kKernel> sink(in, out, junk, k, false);
+  sink.skip = skip;
+  scan_particles<Walk, Dim, kUniform>(isa, in, i0, i1, sink);
+  sink.finish();
+}
+
+// The parallel any-order search cuts the particles into kChunksPerThread chunks of equal work
+// per thread, each with its own slot of the output, and the threads take the chunks in turn as
+// they become free: a thread on a slower or busier core takes fewer, and where a chunk's pairs
+// go does not depend on who found them.
+constexpr int kChunksPerThread = 16;
+
+// Any order on several threads (see output_slots.hpp): the blocks are weighed and sampled and
+// grouped into chunks, each with its slot; the threads take the chunks in order, write their
+// pairs into the chunks' slots with nothing to count ahead, and afterwards the holes are closed
+// and what did not fit is searched again. The chunks, the slots and so the output depend only on
+// the thread count.
+template <class Walk, int Dim, KernelType Kind, bool kUniform, bool kKernel>
+std::int64_t slotted_search(const SearchInput& in, std::int64_t n, const SearchOutput& out,
+                            int* countiac, int threads, SearchScratch& scratch) {
+  const Isa isa = active_isa();
+  const bool stream = n >= kStreamingStoresMin;
+  Pipeline p = prepare(n, threads, scratch);
+  const auto most = static_cast<std::size_t>(threads) * kChunksPerThread;
+  double* estimate = scratch.block_estimates.ensure(static_cast<std::size_t>(p.blocks));
+  OutputSlot* slots = scratch.slots.ensure(most);
+  std::int64_t* chunk_bounds = scratch.chunk_bounds.ensure(2 * (most + 1));
+  std::int64_t* chunk_mids = chunk_bounds + most + 1;  // split_pipelined's, unused here
+  std::atomic<std::int64_t> next_chunk{0};
+  std::int64_t chunks = 0;
+  // The first particle of a chunk; chunk `chunks` starts at n.
+  const auto first = [&p, chunk_bounds](std::int64_t c) {
+    std::int64_t i0, i1;
+    split_range(p.n, static_cast<int>(p.blocks), static_cast<int>(chunk_bounds[c]), i0, i1);
+    return i0;
+  };
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = thread_index();
+    weigh_blocks<Walk, Dim>(in, p);
+    estimate_blocks<Walk, Dim, kUniform>(isa, in, p, estimate);
+#pragma omp single
+    {
+      p.team = team_size();
+      p.prefix[0] = 0;
+      for (std::int64_t b = 0; b < p.blocks; ++b) p.prefix[b + 1] += p.prefix[b];
+      chunks =
+          std::min<std::int64_t>(p.blocks, static_cast<std::int64_t>(p.team) * kChunksPerThread);
+      split_pipelined(p.prefix, p.blocks, static_cast<int>(chunks), 0.0, chunk_bounds, chunk_mids);
+      plan_slots(estimate, chunk_bounds, static_cast<int>(chunks), out.capacity, slots);
+    }
+    // Thread t >= 1 counts into its own array from its first chunk on: the chunks come in order,
+    // and every partner of a particle comes after it.
+    int* counts = t == 0 ? countiac : p.priv + static_cast<std::size_t>(t - 1) * n;
+    std::int64_t begin = n;
+    for (std::int64_t c; (c = next_chunk.fetch_add(1, std::memory_order_relaxed)) < chunks;) {
+      const std::int64_t i0 = first(c), i1 = first(c + 1);
+      if (begin == n && t > 0) std::fill(counts + i0, counts + n, 0);
+      begin = std::min(begin, i0);
+      OutputSlot& slot = slots[c];
+      SearchOutput mine = out;
+      mine.capacity = slot.at + slot.room;
+      SlotSink<Dim, Kind, kUniform, kKernel> sink(in, mine, counts, slot.at, stream);
+      sink.room = slot.room;
+      scan_particles<Walk, Dim, kUniform>(isa, in, i0, i1, sink);
+      sink.finish();
+      slot.found = sink.k - slot.at;
+      slot.over_particle = sink.over_particle;
+      slot.over_skip = sink.over_skip;
+    }
+    p.begins[t] = t == 0 ? 0 : begin;
+#pragma omp barrier
+    sum_counts(countiac, p, false);
+  }
+  std::int64_t total = 0;
+  for (std::int64_t c = 0; c < chunks; ++c) total += slots[c].found;
+  if (total > out.capacity) return total;  // the caller retries with room for all
+  std::int64_t k = compact_slots(slots, static_cast<int>(chunks), Dim, kKernel, out);
+  // The counts are in countiac now: the second thread's private counts serve as scratch.
+  int* junk = p.priv;
+  for (std::int64_t c = 0; c < chunks; ++c) {
+    const OutputSlot& s = slots[c];
+    if (s.found <= s.room) continue;
+    std::fill(junk + s.over_particle, junk + n, 0);
+    search_again<Walk, Dim, Kind, kUniform, kKernel>(isa, in, s.over_particle, first(c + 1),
+                                                     s.over_skip, k, out, junk);
+    k += s.found - s.room;
+  }
+  return total;
+}
+
 template <class Walk, int Dim, KernelType Kind, bool kUniform, bool kKernel>
 std::int64_t search(const SearchInput& in, std::int64_t n, const SearchOutput& out, int* countiac,
                     const SearchOptions& o, SearchScratch& scratch) {
   const int threads = o.threads;
-  if (threads > 1 && n >= kParallelSearchMin)
-    return pipelined_search<Walk, Dim, Kind, kUniform, kKernel>(in, n, out, countiac, threads,
-                                                                o.perm, o.rows, scratch);
-  WriteSink<Dim, Kind, kUniform, kKernel, Walk::kRuns> sink(in, out, countiac, 0,
-                                                            n >= kStreamingStoresMin, o.perm);
-  sink.rows = o.rows;
-  scan_particles<Walk, Dim, kUniform>(active_isa(), in, 0, n, sink);
-  sink.finish();
-  return sink.k;
+  const bool stream = n >= kStreamingStoresMin;
+  if constexpr (Walk::kRuns) {
+    // Any order on a run grid: in slots on several threads (nothing is counted ahead).
+    if (threads > 1 && n >= kParallelSearchMin)
+      return slotted_search<Walk, Dim, Kind, kUniform, kKernel>(in, n, out, countiac, threads,
+                                                                scratch);
+    SlotSink<Dim, Kind, kUniform, kKernel> sink(in, out, countiac, 0, stream);
+    scan_particles<Walk, Dim, kUniform>(active_isa(), in, 0, n, sink);
+    sink.finish();
+    return sink.k;
+  } else {
+    if (threads > 1 && n >= kParallelSearchMin)
+      return pipelined_search<Walk, Dim, Kind, kUniform, kKernel>(in, n, out, countiac, threads,
+                                                                  o.perm, o.rows, scratch);
+    WriteSink<Dim, Kind, kUniform, kKernel> sink(in, out, countiac, 0, stream, o.perm);
+    sink.rows = o.rows;
+    scan_particles<Walk, Dim, kUniform>(active_isa(), in, 0, n, sink);
+    sink.finish();
+    return sink.k;
+  }
 }
 
 template <class Walk, int Dim, KernelType Kind>

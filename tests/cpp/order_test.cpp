@@ -488,6 +488,56 @@ TEST(Order, Large3DJitteredLattice) {
   check_set(jittered(lattice_set(3, 29), 0.125, 0.2, 29), 2, "3-D jittered lattice", 200);
 }
 
+// A 1-D set that misleads the estimates of the any-order search's slots (output_slots.hpp): 128
+// stretches of 1024 particles, one for each block of the parallel search, each a sparse part
+// (3h apart, no pairs) and a dense part (0.26h apart, 7 partners ahead). The estimate of a
+// block comes from its first sixteenth. With the sparse part first the slots are far too small
+// and nearly every pair is searched again; with a short dense part first they are far too large,
+// and the holes are closed with the entries from the end (given the room; with an exact
+// capacity the last thread's slot starts at its end, and all its pairs are searched again).
+PointSet misleading_set(bool sparse_first) {
+  PointSet s;
+  s.dim = 1;
+  s.h = {1.0};
+  const int sparse = sparse_first ? 64 : 960;
+  double x = 0.0;
+  for (int block = 0; block < 128; ++block) {
+    for (int part = 0; part < 2; ++part) {
+      const bool dense = (part == 0) != sparse_first;
+      const int count = dense ? 1024 - sparse : sparse;
+      for (int k = 0; k < count; ++k) {
+        s.x.push_back(x);
+        x += dense ? 0.26 : 3.0;
+      }
+      x += 3.0 - (dense ? 0.26 : 3.0);
+    }
+  }
+  s.n = static_cast<int>(s.x.size());
+  return s;
+}
+
+TEST(Order, AnyOrderWhenTheSlotEstimatesMislead) {
+  for (bool sparse_first : {true, false}) {
+    const std::string what = sparse_first ? "sparse parts first" : "short dense parts first";
+    const PointSet s = misleading_set(sparse_first);
+    ASSERT_EQ(s.n, 131072);
+    check_set(s, 1, what, 200);
+    PairFinder finder;
+    const Result c = run(finder, s, 1, {Order::kCanonical, 1, false},
+                         required_pairs(finder, s, 1, {Order::kCanonical, 1, false}));
+    ASSERT_GT(c.niac, 10000);
+    for (bool pairs_only : {false, true}) {
+      for (int room : {c.niac, 20 * c.niac}) {
+        const std::string label = what + (pairs_only ? ", pairs only" : "") + ", capacity " +
+                                  std::to_string(room) + " for " + std::to_string(c.niac);
+        const Result r = run(finder, s, 1, {Order::kAny, 2, pairs_only}, room, 64);
+        expect_same_set(s, c, r, label);
+        expect_guard_intact(s, r, label);
+      }
+    }
+  }
+}
+
 // More pairs than the capacity, in either order: the status, niac = the required count, nothing
 // written past the capacity (guard cells), with kernel values and pairs only, on 1 and 2
 // threads, small and large (past the parallel and streaming thresholds, on 2 threads); then a
