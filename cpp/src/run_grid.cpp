@@ -73,15 +73,39 @@ bool index_order_is_local(const double* x, std::int64_t n, const Bounds& bounds,
   return 2 * near >= tried;
 }
 
+namespace {
+
+// The grid's geometry for cell_of(): per axis the lower bound, the cells per unit and the last
+// cell.
 template <int Dim>
-void build_run_grid(const double* x, const double* h, std::int64_t n, const Bounds& bounds,
-                    int parts, RunGrid& g) {
+struct CellMap {
   double lo[Dim], inv[Dim], last[Dim];
-  for (int d = 0; d < Dim; ++d) {
-    lo[d] = bounds.lo[d];
-    last[d] = g.n[d] - 1.0;
-    inv[d] = g.n[d] > 1 ? g.n[d] / (bounds.hi[d] - bounds.lo[d]) : 0.0;
+  std::array<std::int64_t, 3> stride;
+
+  CellMap(const Bounds& bounds, const RunGrid& g) : stride(g.stride) {
+    for (int d = 0; d < Dim; ++d) {
+      lo[d] = bounds.lo[d];
+      last[d] = g.n[d] - 1.0;
+      inv[d] = g.n[d] > 1 ? g.n[d] / (bounds.hi[d] - bounds.lo[d]) : 0.0;
+    }
   }
+  // The cells of particles [j0, j1), in a loop of its own that the compiler vectorises.
+  void cells_of(const double* x, std::int64_t j0, std::int64_t j1, std::int32_t* cell) const {
+    for (std::int64_t j = j0; j < j1; ++j) {
+      std::int32_t c = 0;
+      for (int d = 0; d < Dim; ++d)
+        c += (cell_of(x[j * Dim + d], lo[d], inv[d], last[d]) + 1) *
+             static_cast<std::int32_t>(stride[d]);
+      cell[j] = c;
+    }
+  }
+};
+
+// One counting sort by cell, `parts` threads each counting its own range of particles: where
+// the numbering follows space, each thread's counts, cursors and copies stream through memory.
+template <int Dim>
+void sort_in_one_pass(const double* x, const double* h, std::int64_t n, const CellMap<Dim>& map,
+                      int parts, RunGrid& g) {
   const std::int64_t cells = g.cells;
   std::int32_t* cell = g.cell.ensure(n);
   std::int32_t* sorted_cell = g.sorted_cell.ensure(n);
@@ -90,7 +114,6 @@ void build_run_grid(const double* x, const double* h, std::int64_t n, const Boun
   std::int32_t* perm = g.perm.ensure(n);
   double* xs = g.xs.ensure(static_cast<std::size_t>(n) * Dim);
   double* hs = h != nullptr ? g.hs.ensure(n) : nullptr;
-  const std::array<std::int64_t, 3> stride = g.stride;
 
 #pragma omp parallel num_threads(parts)
   {
@@ -100,14 +123,7 @@ void build_run_grid(const double* x, const double* h, std::int64_t n, const Boun
     split_range(n, team, part, j0, j1);
     std::int32_t* mine = counts + static_cast<std::size_t>(part) * cells;
     std::memset(mine, 0, sizeof(std::int32_t) * cells);
-    // The cells first, in a loop of their own that the compiler vectorises; the counts after.
-    for (std::int64_t j = j0; j < j1; ++j) {
-      std::int32_t c = 0;
-      for (int d = 0; d < Dim; ++d)
-        c += (cell_of(x[j * Dim + d], lo[d], inv[d], last[d]) + 1) *
-             static_cast<std::int32_t>(stride[d]);
-      cell[j] = c;
-    }
+    map.cells_of(x, j0, j1, cell);
     for (std::int64_t j = j0; j < j1; ++j) ++mine[cell[j]];
 #pragma omp barrier
       // The cursors: part p's particles of cell c follow those of the parts before it, so that
@@ -132,8 +148,8 @@ void build_run_grid(const double* x, const double* h, std::int64_t n, const Boun
       perm[k] = static_cast<std::int32_t>(j);
       sorted_cell[k] = c;
     }
-    // The coordinates are gathered rather than scattered with the particles: for a shuffled
-    // input that is one random read per particle instead of Dim + 1 random writes.
+    // The coordinates are gathered rather than scattered with the particles: for a numbering
+    // that follows space both stream, and the gather writes one array at a time.
 #pragma omp barrier
 #pragma omp for schedule(static)
     for (std::int64_t a = 0; a < n; ++a) {
@@ -141,6 +157,119 @@ void build_run_grid(const double* x, const double* h, std::int64_t n, const Boun
       for (int d = 0; d < Dim; ++d) xs[d * n + a] = x[j * Dim + d];
       if (hs != nullptr) hs[a] = h[j];
     }
+  }
+}
+
+// Below this many cells per bucket the two-pass sort makes no buckets smaller.
+constexpr std::int64_t kMaxBuckets = 512;
+constexpr int kMaxBucketShift = 16;
+
+// The same sort in two passes, for a numbering that does not follow space, where a single
+// counting sort over all cells reads and writes its counts and cursors at random, once per
+// particle, in arrays far larger than the caches, and gathers the coordinates at random too.
+// The first pass sorts the particles into at most kMaxBuckets buckets of 2^shift consecutive
+// cells, each particle moving as one record (caller's index, cell, coordinates and h) to the
+// current end of its bucket's stream; the second sorts each bucket by cell, with counts that
+// stay in the cache, into a stretch of the output that does too. Both passes are stable, so the
+// result is the one-pass sort's, bit for bit.
+template <int Dim, bool kH>
+void sort_in_two_passes(const double* x, const double* h, std::int64_t n, const CellMap<Dim>& map,
+                        int parts, RunGrid& g) {
+  constexpr int kWidth = 1 + Dim + (kH ? 1 : 0);  // doubles per record: the two ids, x, h
+  const std::int64_t cells = g.cells;
+  int shift = 0;
+  while ((cells >> shift) >= kMaxBuckets && shift < kMaxBucketShift) ++shift;
+  const std::int64_t buckets = (cells >> shift) + 1;
+  const std::int64_t span = std::int64_t{1} << shift;
+  std::int32_t* cell = g.cell.ensure(n);
+  std::int32_t* sorted_cell = g.sorted_cell.ensure(n);
+  std::int64_t* start = g.start.ensure(cells + 1);
+  std::int32_t* counts =
+      g.counts.ensure(static_cast<std::size_t>(parts) * static_cast<std::size_t>(buckets + span));
+  std::int64_t* bucket_start = g.bucket_start.ensure(buckets + 1);
+  double* records = g.records.ensure(static_cast<std::size_t>(n) * kWidth);
+  std::int32_t* perm = g.perm.ensure(n);
+  double* xs = g.xs.ensure(static_cast<std::size_t>(n) * Dim);
+  double* hs = kH ? g.hs.ensure(n) : nullptr;
+
+#pragma omp parallel num_threads(parts)
+  {
+    const int part = thread_index(), team = team_size();
+    std::int64_t j0, j1;
+    split_range(n, team, part, j0, j1);
+    std::int32_t* mine = counts + static_cast<std::size_t>(part) * buckets;
+    std::memset(mine, 0, sizeof(std::int32_t) * buckets);
+    map.cells_of(x, j0, j1, cell);
+    for (std::int64_t j = j0; j < j1; ++j) ++mine[cell[j] >> shift];
+#pragma omp barrier
+#pragma omp single
+    {
+      std::int64_t at = 0;
+      for (std::int64_t b = 0; b < buckets; ++b) {
+        bucket_start[b] = at;
+        for (int p = 0; p < team; ++p) {
+          std::int32_t& v = counts[static_cast<std::size_t>(p) * buckets + b];
+          const std::int32_t here = v;
+          v = static_cast<std::int32_t>(at);
+          at += here;
+        }
+      }
+      bucket_start[buckets] = at;
+      start[cells] = at;
+    }
+    for (std::int64_t j = j0; j < j1; ++j) {
+      const std::int32_t ids[2] = {static_cast<std::int32_t>(j), cell[j]};
+      double* r = records + static_cast<std::size_t>(mine[ids[1] >> shift]++) * kWidth;
+      std::memcpy(r, ids, sizeof ids);
+      for (int d = 0; d < Dim; ++d) r[1 + d] = x[j * Dim + d];
+      if constexpr (kH) r[1 + Dim] = h[j];
+    }
+#pragma omp barrier
+    // The buckets hold very different numbers of particles (a cluster): taken one at a time.
+    std::int32_t* local =
+        counts + static_cast<std::size_t>(team) * buckets + static_cast<std::size_t>(part) * span;
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t b = 0; b < buckets; ++b) {
+      const std::int64_t c0 = b << shift, width = std::min(cells, c0 + span) - c0;
+      const std::int64_t r0 = bucket_start[b], r1 = bucket_start[b + 1];
+      std::memset(local, 0, sizeof(std::int32_t) * width);
+      std::int32_t ids[2];
+      for (std::int64_t r = r0; r < r1; ++r) {
+        std::memcpy(ids, records + static_cast<std::size_t>(r) * kWidth, sizeof ids);
+        ++local[ids[1] - c0];
+      }
+      std::int64_t at = r0;
+      for (std::int64_t c = 0; c < width; ++c) {
+        start[c0 + c] = at;
+        const std::int32_t here = local[c];
+        local[c] = static_cast<std::int32_t>(at);
+        at += here;
+      }
+      for (std::int64_t r = r0; r < r1; ++r) {
+        const double* e = records + static_cast<std::size_t>(r) * kWidth;
+        std::memcpy(ids, e, sizeof ids);
+        const std::int32_t a = local[ids[1] - c0]++;
+        perm[a] = ids[0];
+        sorted_cell[a] = ids[1];
+        for (int d = 0; d < Dim; ++d) xs[d * n + a] = e[1 + d];
+        if constexpr (kH) hs[a] = e[1 + Dim];
+      }
+    }
+  }
+}
+
+}  // namespace
+
+template <int Dim>
+void build_run_grid(const double* x, const double* h, std::int64_t n, const Bounds& bounds,
+                    int parts, RunGrid& g) {
+  const CellMap<Dim> map(bounds, g);
+  if (index_order_is_local<Dim>(x, n, bounds, g)) {
+    sort_in_one_pass<Dim>(x, h, n, map, parts, g);
+  } else if (h != nullptr) {
+    sort_in_two_passes<Dim, true>(x, h, n, map, parts, g);
+  } else {
+    sort_in_two_passes<Dim, false>(x, h, n, map, parts, g);
   }
 }
 

@@ -29,14 +29,18 @@ struct RunGrid {
   Buffer<std::int32_t> cell;                    // per caller's particle: its cell
   Buffer<std::int32_t> sorted_cell;             // per new number: its cell
   Buffer<std::int64_t> start;                   // cells + 1: the first new number of each cell
-  Buffer<std::int32_t> counts;                  // per part and cell: particles, then cursors
+  Buffer<std::int32_t> counts;                  // per part and cell (or bucket): particles, then
+                                                // cursors
+  Buffer<std::int64_t> bucket_start;            // the two-pass sort's first record per bucket
+  Buffer<double> records;                       // the two-pass sort's particles, by bucket
   Buffer<std::int32_t> perm;                    // new number -> caller's index
   Buffer<double> xs;                            // Dim * n: axis d of new number a at xs[d * n + a]
   Buffer<double> hs;                            // per new number: h (variable h only)
 
   double bytes() const {
     return static_cast<double>(cell.bytes() + sorted_cell.bytes() + start.bytes() + counts.bytes() +
-                               perm.bytes() + xs.bytes() + hs.bytes());
+                               bucket_start.bytes() + records.bytes() + perm.bytes() + xs.bytes() +
+                               hs.bytes());
   }
 };
 
@@ -59,7 +63,10 @@ bool index_order_is_local(const double* x, std::int64_t n, const Bounds& bounds,
 
 /**
  * Sorts the n particles x(Dim, n) (and h, unless null) into the cells of the planned grid `g`,
- * stably, in `parts` work parts: g.perm, g.sorted_cell, g.start, g.xs and g.hs.
+ * stably, in `parts` work parts: g.perm, g.sorted_cell, g.start, g.xs and g.hs. Where the
+ * caller's numbering follows space (index_order_is_local) this is one counting sort by cell;
+ * otherwise two, by buckets of cells and then by cell within each, so that neither reads or
+ * writes at random in arrays larger than the caches. The result is the same either way.
  *
  * May throw std::bad_alloc.
  */

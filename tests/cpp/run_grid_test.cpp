@@ -1,0 +1,127 @@
+// The run grid's sort (run_grid.hpp) against a stable sort of the particles by cell: the same
+// permutation, cells, cell starts and copies of x and h, bit for bit, in one work part or
+// several, for numberings that follow space (the one-pass counting sort) and numberings that do
+// not (the two-pass sort by buckets of cells).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <numeric>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "run_grid.hpp"
+#include "support/pair_list.hpp"
+
+namespace {
+
+using bgrid::detail::Bounds;
+using bgrid::detail::RunGrid;
+using bgrid_test::PointSet;
+
+Bounds bounds_of(const PointSet& s) {
+  Bounds b;
+  for (int d = 0; d < s.dim; ++d) {
+    b.lo[d] = b.hi[d] = s.x[d];
+    for (int j = 0; j < s.n; ++j) {
+      b.lo[d] = std::min(b.lo[d], s.x[static_cast<std::size_t>(j) * s.dim + d]);
+      b.hi[d] = std::max(b.hi[d], s.x[static_cast<std::size_t>(j) * s.dim + d]);
+    }
+  }
+  return b;
+}
+
+PointSet shuffled(const PointSet& s, unsigned seed) {
+  std::vector<int> perm(s.n);
+  std::iota(perm.begin(), perm.end(), 0);
+  std::shuffle(perm.begin(), perm.end(), std::mt19937(seed));
+  PointSet t = s;
+  for (int k = 0; k < s.n; ++k) {
+    for (int d = 0; d < s.dim; ++d)
+      t.x[static_cast<std::size_t>(k) * s.dim + d] =
+          s.x[static_cast<std::size_t>(perm[k]) * s.dim + d];
+    if (s.h.size() > 1) t.h[k] = s.h[perm[k]];
+  }
+  return t;
+}
+
+template <int Dim>
+void build(const PointSet& s, const Bounds& b, int parts, RunGrid& g) {
+  bgrid::detail::build_run_grid<Dim>(s.x.data(), s.h.size() > 1 ? s.h.data() : nullptr, s.n, b,
+                                     parts, g);
+}
+
+std::uint64_t bits(double v) {
+  std::uint64_t u;
+  std::memcpy(&u, &v, sizeof u);
+  return u;
+}
+
+// The grid of `s` with cells at least `reach` wide, in `parts` parts, against the oracle.
+template <int Dim>
+void check(const PointSet& s, double reach, int parts, const std::string& what) {
+  SCOPED_TRACE(what + ", " + std::to_string(parts) + " part(s)");
+  const Bounds b = bounds_of(s);
+  RunGrid g;
+  ASSERT_TRUE(bgrid::detail::plan_run_grid(Dim, b, reach, std::int64_t{1} << 30, g));
+  build<Dim>(s, b, parts, g);
+  // The oracle: each particle's cell by the grid's mapping, then a stable sort by cell.
+  std::vector<std::int32_t> cell(s.n);
+  for (int j = 0; j < s.n; ++j) {
+    std::int64_t c = 0;
+    for (int d = 0; d < Dim; ++d) {
+      const double inv = g.n[d] > 1 ? g.n[d] / (b.hi[d] - b.lo[d]) : 0.0;
+      const int k = bgrid::detail::cell_of(s.x[static_cast<std::size_t>(j) * Dim + d], b.lo[d], inv,
+                                           g.n[d] - 1.0);
+      c += (k + 1) * g.stride[d];
+    }
+    cell[j] = static_cast<std::int32_t>(c);
+  }
+  std::vector<std::int32_t> want(s.n);
+  std::iota(want.begin(), want.end(), 0);
+  std::stable_sort(want.begin(), want.end(),
+                   [&cell](std::int32_t a, std::int32_t c) { return cell[a] < cell[c]; });
+  const std::int32_t* perm = g.perm.data();
+  const std::int32_t* sorted_cell = g.sorted_cell.data();
+  const std::int64_t* start = g.start.data();
+  ASSERT_TRUE(std::equal(want.begin(), want.end(), perm)) << "not the stable sort by cell";
+  for (int a = 0; a < s.n; ++a) {
+    ASSERT_EQ(sorted_cell[a], cell[perm[a]]) << "new number " << a;
+    for (int d = 0; d < Dim; ++d) {
+      ASSERT_EQ(bits(g.xs.data()[static_cast<std::size_t>(d) * s.n + a]),
+                bits(s.x[static_cast<std::size_t>(perm[a]) * Dim + d]))
+          << "new number " << a << ", axis " << d;
+    }
+    if (s.h.size() > 1) {
+      ASSERT_EQ(bits(g.hs.data()[a]), bits(s.h[perm[a]])) << "new number " << a;
+    }
+  }
+  // start[c] is the first new number of cell c, start[cells] = n.
+  for (std::int64_t c = 0, a = 0; c <= g.cells; ++c) {
+    while (a < s.n && sorted_cell[a] < c) ++a;
+    ASSERT_EQ(start[c], a) << "cell " << c;
+  }
+}
+
+template <int Dim>
+void check_both_numberings(PointSet s, double reach, const std::string& what) {
+  for (int parts : {1, 2, 3}) {
+    check<Dim>(s, reach, parts, what + ", in order");
+    check<Dim>(shuffled(s, 7 + parts), reach, parts, what + ", shuffled");
+  }
+}
+
+TEST(RunGrid, SortMatchesAStableSortByCell) {
+  check_both_numberings<1>(bgrid_test::lattice(1, 5000, 0.125, 0.125), 0.25, "1-D lattice");
+  check_both_numberings<2>(bgrid_test::lattice(2, 120, 0.125, 0.125), 0.25, "2-D lattice");
+  check_both_numberings<3>(bgrid_test::lattice(3, 25, 0.125, 0.125), 0.3, "3-D lattice");
+  // Many particles in few cells and many empty cells, with one h per particle.
+  PointSet box = bgrid_test::random_box(2, 20000, 1.0, 0.01, 3);
+  for (int j = 0; j < 5000; ++j) box.x[2 * j] = box.x[2 * j + 1] = 0.5;
+  bgrid_test::vary_h(box, 0.5, 1.5, 4);
+  check_both_numberings<2>(box, 0.02, "2-D box with a clump, h per particle");
+  check_both_numberings<3>(bgrid_test::random_box(3, 30000, 1.0, 0.01, 5), 0.01, "3-D sparse box");
+}
+
+}  // namespace
