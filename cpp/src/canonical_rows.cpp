@@ -3,6 +3,7 @@
 #include "canonical_rows.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <climits>
 #include <cstring>
 
@@ -201,7 +202,7 @@ inline const int* sort_row(int* row, int len, int* local) {
   return sort_row_generic(row, len);
 }
 
-// The first row of thread t of `team`: the rows are split at about equal pair counts.
+// The first row of part t of `team` parts: the rows are split at about equal pair counts.
 inline std::int64_t first_row(const std::int32_t* row_start, std::int64_t n, int team, int t) {
   if (t == 0) return 0;
   if (t == team) return n;
@@ -291,16 +292,23 @@ BGRID_FLATTEN BGRID_TARGET_AVX512 void fill_avx512(const double* x, const double
 }
 #endif
 
+// The rows are filled in kChunksPerThread chunks of equal pairs per thread, which the threads
+// take in turn as they become free (a thread on a slower or busier core takes fewer); every
+// row's place is fixed by row_start, so who fills it does not matter.
+constexpr int kChunksPerThread = 16;
+
 template <int Dim, KernelType Kind, bool kUniform>
 void fill_kernel(const double* x, const double* h, double h0, std::int64_t n,
                  const std::int32_t* row_start, int parts, bool stream, const SearchOutput& out) {
   const Isa isa = active_isa();
+  std::atomic<int> next_chunk{0};
 #pragma omp parallel num_threads(parts)
   {
-    const int t = thread_index(), team = team_size();
-    const std::int64_t r0 = first_row(row_start, n, team, t);
-    const std::int64_t r1 = first_row(row_start, n, team, t + 1);
-    if (r0 < r1) {
+    const int chunks = team_size() * kChunksPerThread;
+    for (int c; (c = next_chunk.fetch_add(1, std::memory_order_relaxed)) < chunks;) {
+      const std::int64_t r0 = first_row(row_start, n, chunks, c);
+      const std::int64_t r1 = first_row(row_start, n, chunks, c + 1);
+      if (r0 >= r1) continue;
 #if BGRID_X86_SIMD
       if (isa == Isa::kAvx512) {
         fill_avx512<Dim, Kind, kUniform>(x, h, h0, r0, r1, row_start, stream, out);
@@ -328,17 +336,20 @@ void fill_values(const double* x, const double* h, double h0, std::int64_t n,
   }
 }
 
-// Pairs only: the rows sorted and pair_i written.
+// Pairs only: the rows sorted and pair_i written, in chunks as fill_kernel's.
 void fill_pairs(std::int64_t n, const std::int32_t* row_start, int parts, const SearchOutput& out) {
+  std::atomic<int> next_chunk{0};
 #pragma omp parallel num_threads(parts)
   {
-    const int t = thread_index(), team = team_size();
-    const std::int64_t r0 = first_row(row_start, n, team, t);
-    const std::int64_t r1 = first_row(row_start, n, team, t + 1);
-    for (std::int64_t i = r0; i < r1; ++i) {
-      const std::int32_t s = row_start[i], e = row_start[i + 1];
-      sort_row_generic(out.pair_j + s, e - s);
-      std::fill(out.pair_i + s, out.pair_i + e, static_cast<int>(i + 1));
+    const int chunks = team_size() * kChunksPerThread;
+    for (int c; (c = next_chunk.fetch_add(1, std::memory_order_relaxed)) < chunks;) {
+      const std::int64_t r0 = first_row(row_start, n, chunks, c);
+      const std::int64_t r1 = first_row(row_start, n, chunks, c + 1);
+      for (std::int64_t i = r0; i < r1; ++i) {
+        const std::int32_t s = row_start[i], e = row_start[i + 1];
+        sort_row_generic(out.pair_j + s, e - s);
+        std::fill(out.pair_i + s, out.pair_i + e, static_cast<int>(i + 1));
+      }
     }
   }
 }
