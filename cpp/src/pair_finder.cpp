@@ -388,9 +388,9 @@ struct PairFinder::Impl {
     bool uniform = false;
     if (Status s = scan_smoothing_lengths(p, hmax, uniform); s != Status::kOk) return s;
 
-    std::fill(out.countiac, out.countiac + n, 0);
     used = {1, 1, 1};
     if (n == 1) {
+      out.countiac[0] = 0;
       out.niac = 0;
       return Status::kOk;
     }
@@ -418,7 +418,10 @@ struct PairFinder::Impl {
     const int parts = n >= kParallelGridMin ? threads : 1;
     const double* xs = X.data();
     const double* hs = p.h;
+    // Every path writes all of countiac: a search in the caller's order counts into it, one in
+    // cell order (and the run grid's) counts by cell order and scatters the counts.
     int* counts = out.countiac;
+    if (!grid.cell_ordered) std::fill(counts, counts + n, 0);
     if (grid.cell_ordered) {
       double* cx = cell_x.ensure(static_cast<std::size_t>(n) * Dim);
       double* ch = uniform ? nullptr : cell_h.ensure(n);
