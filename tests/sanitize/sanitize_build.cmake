@@ -13,13 +13,16 @@ if(LAUNCHER)
   set(launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER} -DCMAKE_Fortran_COMPILER_LAUNCHER=${LAUNCHER})
 endif()
 cmake_host_system_information(RESULT cores QUERY NUMBER_OF_LOGICAL_CORES)
-# RelWithDebInfo: optimised as the release build (the legacy code and the Fortran reference
-# kernel need -O1 and up to round as the golden files do), with line numbers in the reports.
+# RelWithDebInfo: optimised (the legacy code and the Fortran reference kernel need -O1 and up to
+# round as the golden files do), with line numbers in the reports. The C++ at -O1: with the
+# sanitizers' instrumentation, the search's many flattened instantiations take about half as
+# long to compile as at -O2 (run_search.cpp 264 s against 448 s), and -O1 rounds as -O2 does
+# (no contraction, no reassociation).
 run("configure with BGRID_SANITIZE=${SANITIZE}" COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${BUILD_DIR}
     -G ${GENERATOR} -DCMAKE_BUILD_TYPE=RelWithDebInfo
     # Line tables only (-g1): the sanitizers' reports keep their file and line, and the search's
     # instantiations compile faster than with full debug information.
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" -DCMAKE_CXX_COMPILER=${CXX}
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DCMAKE_CXX_COMPILER=${CXX}
     -DCMAKE_Fortran_COMPILER=${FORTRAN} ${launcher} -DBGRID_SANITIZE=${SANITIZE}
     -DBGRID_BUILD_BENCHMARKS=OFF)
 run("build ${TARGETS}" COMMAND ${CMAKE_COMMAND} --build ${BUILD_DIR} --parallel ${cores} --target ${targets})
