@@ -1,13 +1,14 @@
 // The driver of a search over all particles, whatever walks the candidates (a Walk: the outer
 // lists of the bounding grid, pipelined_search.cpp, or the runs of the run grid,
-// run_search.cpp): on one thread for small inputs, otherwise pipelined over contiguous ranges
-// of particles, one per thread (the split is in work_split.hpp), and the dispatch to the
-// (dimension, kernel, h form, output) instantiation of the hot loop.
+// run_search.cpp): on one thread for small inputs; otherwise, in canonical order, pipelined
+// over contiguous ranges of particles, one per thread (the split is in work_split.hpp), and in
+// any order (the run grid's) in chunks with estimated slots of the output (output_slots.hpp);
+// and the dispatch to the (dimension, kernel, h form, output) instantiation of the hot loop.
 //
 // A Walk provides weight<Dim>(in, i) (the candidates of particle i, for the split),
 // count_body<I, Dim, kUniform>(in, i0, i1) (the pairs of a range, nothing written),
 // scan_body<I, Dim, kUniform>(in, i0, i1, sink) (the pairs of a range, to a WriteSink), both for
-// the instruction set I, and kRuns (the WriteSink's).
+// the instruction set I, and kRuns (the WriteSink's; a Walk with kRuns searches in any order).
 #ifndef BGRID_SRC_SEARCH_DRIVER_HPP
 #define BGRID_SRC_SEARCH_DRIVER_HPP
 
