@@ -101,6 +101,25 @@ struct CellMap {
   }
 };
 
+// The cursors of a stable counting sort of `parts` parts into `groups` groups (cells or
+// buckets): counts[p * groups + g], part p's particles of group g, becomes where the first of
+// them goes, after the same group's particles of the parts before (so that every group keeps
+// the caller's order); first[g] is where group g starts, first[groups] the total.
+void cursors_from_counts(std::int32_t* counts, std::int64_t groups, int parts,
+                         std::int64_t* first) {
+  std::int64_t at = 0;
+  for (std::int64_t g = 0; g < groups; ++g) {
+    first[g] = at;
+    for (int p = 0; p < parts; ++p) {
+      std::int32_t& v = counts[static_cast<std::size_t>(p) * groups + g];
+      const std::int32_t here = v;
+      v = static_cast<std::int32_t>(at);
+      at += here;
+    }
+  }
+  first[groups] = at;
+}
+
 // One counting sort by cell, `parts` threads each counting its own range of particles: where
 // the numbering follows space, each thread's counts, cursors and copies stream through memory.
 template <int Dim>
@@ -126,22 +145,8 @@ void sort_in_one_pass(const double* x, const double* h, std::int64_t n, const Ce
     map.cells_of(x, j0, j1, cell);
     for (std::int64_t j = j0; j < j1; ++j) ++mine[cell[j]];
 #pragma omp barrier
-      // The cursors: part p's particles of cell c follow those of the parts before it, so that
-      // every cell keeps the caller's order (a stable sort).
 #pragma omp single
-    {
-      std::int64_t at = 0;
-      for (std::int64_t c = 0; c < cells; ++c) {
-        start[c] = at;
-        for (int p = 0; p < team; ++p) {
-          std::int32_t& v = counts[static_cast<std::size_t>(p) * cells + c];
-          const std::int32_t here = v;
-          v = static_cast<std::int32_t>(at);
-          at += here;
-        }
-      }
-      start[cells] = at;
-    }
+    cursors_from_counts(counts, cells, team, start);
     for (std::int64_t j = j0; j < j1; ++j) {
       const std::int32_t c = cell[j];
       const std::int32_t k = mine[c]++;
@@ -204,18 +209,8 @@ void sort_in_two_passes(const double* x, const double* h, std::int64_t n, const 
 #pragma omp barrier
 #pragma omp single
     {
-      std::int64_t at = 0;
-      for (std::int64_t b = 0; b < buckets; ++b) {
-        bucket_start[b] = at;
-        for (int p = 0; p < team; ++p) {
-          std::int32_t& v = counts[static_cast<std::size_t>(p) * buckets + b];
-          const std::int32_t here = v;
-          v = static_cast<std::int32_t>(at);
-          at += here;
-        }
-      }
-      bucket_start[buckets] = at;
-      start[cells] = at;
+      cursors_from_counts(counts, buckets, team, bucket_start);
+      start[cells] = bucket_start[buckets];
     }
     for (std::int64_t j = j0; j < j1; ++j) {
       const std::int32_t ids[2] = {static_cast<std::int32_t>(j), cell[j]};

@@ -28,6 +28,7 @@ using bgrid::PairFinder;
 using bgrid::Status;
 using bgrid_test::PairListData;
 using bgrid_test::PointSet;
+using bgrid_test::shuffled;
 using Order = PairFinder::Order;
 
 constexpr int kSentinelIndex = -7;
@@ -292,22 +293,6 @@ void expect_sampled_oracle(const PointSet& s, int skf, const Result& c, int samp
 // the strict test decides) and h = spacing.
 PointSet lattice_set(int dim, int per_axis) {
   return bgrid_test::lattice(dim, per_axis, 0.125, 0.125);
-}
-
-// The same particles in a random index order (the positions, and the h of each, permuted).
-PointSet shuffled(const PointSet& s, unsigned seed) {
-  std::vector<int> perm(s.n);
-  std::iota(perm.begin(), perm.end(), 0);
-  std::shuffle(perm.begin(), perm.end(), std::mt19937(seed));
-  PointSet t = s;
-  for (int k = 0; k < s.n; ++k) {
-    for (int d = 0; d < s.dim; ++d) {
-      t.x[static_cast<std::size_t>(k) * s.dim + d] =
-          s.x[static_cast<std::size_t>(perm[k]) * s.dim + d];
-    }
-    if (s.h.size() > 1) t.h[k] = s.h[perm[k]];
-  }
-  return t;
 }
 
 // Every coordinate moved by up to +-fraction of the spacing.

@@ -19,6 +19,7 @@ namespace {
 using bgrid::detail::Bounds;
 using bgrid::detail::RunGrid;
 using bgrid_test::PointSet;
+using bgrid_test::shuffled;
 
 Bounds bounds_of(const PointSet& s) {
   Bounds b;
@@ -30,20 +31,6 @@ Bounds bounds_of(const PointSet& s) {
     }
   }
   return b;
-}
-
-PointSet shuffled(const PointSet& s, unsigned seed) {
-  std::vector<int> perm(s.n);
-  std::iota(perm.begin(), perm.end(), 0);
-  std::shuffle(perm.begin(), perm.end(), std::mt19937(seed));
-  PointSet t = s;
-  for (int k = 0; k < s.n; ++k) {
-    for (int d = 0; d < s.dim; ++d)
-      t.x[static_cast<std::size_t>(k) * s.dim + d] =
-          s.x[static_cast<std::size_t>(perm[k]) * s.dim + d];
-    if (s.h.size() > 1) t.h[k] = s.h[perm[k]];
-  }
-  return t;
 }
 
 template <int Dim>

@@ -63,6 +63,22 @@ inline PointSet lattice(int dim, int per_axis, double spacing, double h) {
   return s;
 }
 
+/// The same particles in a random index order (the positions, and the h of each, permuted).
+inline PointSet shuffled(const PointSet& s, unsigned seed) {
+  std::vector<int> perm(s.n);
+  std::iota(perm.begin(), perm.end(), 0);
+  std::shuffle(perm.begin(), perm.end(), std::mt19937(seed));
+  PointSet t = s;
+  for (int k = 0; k < s.n; ++k) {
+    for (int d = 0; d < s.dim; ++d) {
+      t.x[static_cast<std::size_t>(k) * s.dim + d] =
+          s.x[static_cast<std::size_t>(perm[k]) * s.dim + d];
+    }
+    if (s.h.size() > 1) t.h[k] = s.h[perm[k]];
+  }
+  return t;
+}
+
 /// Gives every particle its own h, uniform in [lo, hi] * the current one.
 inline void vary_h(PointSet& s, double lo, double hi, unsigned seed) {
   const double h0 = s.h[0];
