@@ -272,12 +272,12 @@ struct PairFinder::Impl {
   }
 
   // The particles sorted into the run grid planned in `runs` (run_grid.hpp), and the search's
-  // input on it. Zeroes the counts by cell order.
+  // input on it (`local`: index_order_is_local). Zeroes the counts by cell order.
   template <int Dim>
   SearchInput prepare_runs(const Particles& p, double scale, bool uniform, int parts,
-                           const Bounds& bounds) {
+                           const Bounds& bounds, bool local) {
     const std::int64_t n = p.n;
-    detail::build_run_grid<Dim>(p.x, uniform ? nullptr : p.h, n, bounds, parts, runs);
+    detail::build_run_grid<Dim>(p.x, uniform ? nullptr : p.h, n, bounds, parts, local, runs);
     for (int d = 0; d < Dim; ++d) used[d] = runs.n[d];
     int* counts = cell_counts.ensure(n);
     std::fill(counts, counts + n, 0);
@@ -303,7 +303,8 @@ struct PairFinder::Impl {
                           int threads, const Bounds& bounds, PairList& out) {
     const std::int64_t n = p.n;
     const int parts = n >= kParallelGridMin ? threads : 1;
-    const SearchInput in = prepare_runs<Dim>(p, scale, uniform, parts, bounds);
+    const bool local = detail::index_order_is_local<Dim>(p.x, n, bounds, runs);
+    const SearchInput in = prepare_runs<Dim>(p, scale, uniform, parts, bounds, local);
     int* counts = cell_counts.data();
     const SearchOutput so = search_output(out);
     detail::SearchOptions options = search_options(kind, uniform, threads);
@@ -322,7 +323,8 @@ struct PairFinder::Impl {
                                 int threads, const Bounds& bounds, PairList& out) {
     const std::int64_t n = p.n;
     const int parts = n >= kParallelGridMin ? threads : 1;
-    const SearchInput in = prepare_runs<Dim>(p, scale, uniform, parts, bounds);
+    // find_dim came here because the numbering does not follow space.
+    const SearchInput in = prepare_runs<Dim>(p, scale, uniform, parts, bounds, false);
     int* counts = cell_counts.data();
     detail::SearchOptions options = search_options(kind, uniform, threads);
     options.pairs_only = true;

@@ -18,6 +18,38 @@ namespace {
 // rounding of that check cannot bring below 2^-16.
 constexpr double kWidthCheck = 0x1p-15;
 
+// The grid's geometry for cell_of(): per axis the lower bound, the cells per unit and the last
+// cell.
+template <int Dim>
+struct CellMap {
+  double lo[Dim], inv[Dim], last[Dim];
+  std::array<std::int64_t, 3> stride;
+
+  CellMap(const Bounds& bounds, const RunGrid& g) : stride(g.stride) {
+    for (int d = 0; d < Dim; ++d) {
+      lo[d] = bounds.lo[d];
+      last[d] = g.n[d] - 1.0;
+      inv[d] = g.n[d] > 1 ? g.n[d] / (bounds.hi[d] - bounds.lo[d]) : 0.0;
+    }
+  }
+  // The cells of particles [j0, j1), in a loop of its own that the compiler vectorises.
+  void cells_of(const double* x, std::int64_t j0, std::int64_t j1, std::int32_t* cell) const {
+    for (std::int64_t j = j0; j < j1; ++j) {
+      std::int32_t c = 0;
+      for (int d = 0; d < Dim; ++d)
+        c += (cell_of(x[j * Dim + d], lo[d], inv[d], last[d]) + 1) *
+             static_cast<std::int32_t>(stride[d]);
+      cell[j] = c;
+    }
+  }
+  // The cells of particles [j0, j1), and their counts by group of 2^shift consecutive cells.
+  void count(const double* x, std::int64_t j0, std::int64_t j1, int shift, std::int32_t* cell,
+             std::int32_t* counts) const {
+    cells_of(x, j0, j1, cell);
+    for (std::int64_t j = j0; j < j1; ++j) ++counts[cell[j] >> shift];
+  }
+};
+
 }  // namespace
 
 bool plan_run_grid(int dim, const Bounds& bounds, double reach, std::int64_t max_cells,
@@ -48,17 +80,12 @@ bool plan_run_grid(int dim, const Bounds& bounds, double reach, std::int64_t max
 template <int Dim>
 bool index_order_is_local(const double* x, std::int64_t n, const Bounds& bounds, const RunGrid& g) {
   if (n < 2) return true;
-  double lo[Dim], inv[Dim], last[Dim];
-  for (int d = 0; d < Dim; ++d) {
-    lo[d] = bounds.lo[d];
-    last[d] = g.n[d] - 1.0;
-    inv[d] = g.n[d] > 1 ? g.n[d] / (bounds.hi[d] - bounds.lo[d]) : 0.0;
-  }
+  const CellMap<Dim> m(bounds, g);
   // Neighbours along any axis: a numbering may run along any axis first.
   const auto neighbours = [&](std::int64_t j) {
     for (int d = 0; d < Dim; ++d) {
-      const int a = cell_of(x[j * Dim + d], lo[d], inv[d], last[d]);
-      const int b = cell_of(x[(j + 1) * Dim + d], lo[d], inv[d], last[d]);
+      const int a = cell_of(x[j * Dim + d], m.lo[d], m.inv[d], m.last[d]);
+      const int b = cell_of(x[(j + 1) * Dim + d], m.lo[d], m.inv[d], m.last[d]);
       if (a - b > 1 || b - a > 1) return false;
     }
     return true;
@@ -74,32 +101,6 @@ bool index_order_is_local(const double* x, std::int64_t n, const Bounds& bounds,
 }
 
 namespace {
-
-// The grid's geometry for cell_of(): per axis the lower bound, the cells per unit and the last
-// cell.
-template <int Dim>
-struct CellMap {
-  double lo[Dim], inv[Dim], last[Dim];
-  std::array<std::int64_t, 3> stride;
-
-  CellMap(const Bounds& bounds, const RunGrid& g) : stride(g.stride) {
-    for (int d = 0; d < Dim; ++d) {
-      lo[d] = bounds.lo[d];
-      last[d] = g.n[d] - 1.0;
-      inv[d] = g.n[d] > 1 ? g.n[d] / (bounds.hi[d] - bounds.lo[d]) : 0.0;
-    }
-  }
-  // The cells of particles [j0, j1), in a loop of its own that the compiler vectorises.
-  void cells_of(const double* x, std::int64_t j0, std::int64_t j1, std::int32_t* cell) const {
-    for (std::int64_t j = j0; j < j1; ++j) {
-      std::int32_t c = 0;
-      for (int d = 0; d < Dim; ++d)
-        c += (cell_of(x[j * Dim + d], lo[d], inv[d], last[d]) + 1) *
-             static_cast<std::int32_t>(stride[d]);
-      cell[j] = c;
-    }
-  }
-};
 
 // The cursors of a stable counting sort of `parts` parts into `groups` groups (cells or
 // buckets): counts[p * groups + g], part p's particles of group g, becomes where the first of
@@ -142,8 +143,7 @@ void sort_in_one_pass(const double* x, const double* h, std::int64_t n, const Ce
     split_range(n, team, part, j0, j1);
     std::int32_t* mine = counts + static_cast<std::size_t>(part) * cells;
     std::memset(mine, 0, sizeof(std::int32_t) * cells);
-    map.cells_of(x, j0, j1, cell);
-    for (std::int64_t j = j0; j < j1; ++j) ++mine[cell[j]];
+    map.count(x, j0, j1, 0, cell, mine);
 #pragma omp barrier
 #pragma omp single
     cursors_from_counts(counts, cells, team, start);
@@ -204,8 +204,7 @@ void sort_in_two_passes(const double* x, const double* h, std::int64_t n, const 
     split_range(n, team, part, j0, j1);
     std::int32_t* mine = counts + static_cast<std::size_t>(part) * buckets;
     std::memset(mine, 0, sizeof(std::int32_t) * buckets);
-    map.cells_of(x, j0, j1, cell);
-    for (std::int64_t j = j0; j < j1; ++j) ++mine[cell[j] >> shift];
+    map.count(x, j0, j1, shift, cell, mine);
 #pragma omp barrier
 #pragma omp single
     {
@@ -257,9 +256,9 @@ void sort_in_two_passes(const double* x, const double* h, std::int64_t n, const 
 
 template <int Dim>
 void build_run_grid(const double* x, const double* h, std::int64_t n, const Bounds& bounds,
-                    int parts, RunGrid& g) {
+                    int parts, bool local, RunGrid& g) {
   const CellMap<Dim> map(bounds, g);
-  if (index_order_is_local<Dim>(x, n, bounds, g)) {
+  if (local) {
     sort_in_one_pass<Dim>(x, h, n, map, parts, g);
   } else if (h != nullptr) {
     sort_in_two_passes<Dim, true>(x, h, n, map, parts, g);
@@ -272,10 +271,10 @@ template bool index_order_is_local<1>(const double*, std::int64_t, const Bounds&
 template bool index_order_is_local<2>(const double*, std::int64_t, const Bounds&, const RunGrid&);
 template bool index_order_is_local<3>(const double*, std::int64_t, const Bounds&, const RunGrid&);
 template void build_run_grid<1>(const double*, const double*, std::int64_t, const Bounds&, int,
-                                RunGrid&);
+                                bool, RunGrid&);
 template void build_run_grid<2>(const double*, const double*, std::int64_t, const Bounds&, int,
-                                RunGrid&);
+                                bool, RunGrid&);
 template void build_run_grid<3>(const double*, const double*, std::int64_t, const Bounds&, int,
-                                RunGrid&);
+                                bool, RunGrid&);
 
 }  // namespace bgrid::detail

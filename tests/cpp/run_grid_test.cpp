@@ -35,8 +35,10 @@ Bounds bounds_of(const PointSet& s) {
 
 template <int Dim>
 void build(const PointSet& s, const Bounds& b, int parts, RunGrid& g) {
+  // The sort the finder chooses: one pass where the numbering follows space, two otherwise.
+  const bool local = bgrid::detail::index_order_is_local<Dim>(s.x.data(), s.n, b, g);
   bgrid::detail::build_run_grid<Dim>(s.x.data(), s.h.size() > 1 ? s.h.data() : nullptr, s.n, b,
-                                     parts, g);
+                                     parts, local, g);
 }
 
 std::uint64_t bits(double v) {
