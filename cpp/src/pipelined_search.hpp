@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "bgrid/kernel.hpp"
 #include "buffer.hpp"
@@ -15,8 +16,21 @@
 
 namespace bgrid::detail {
 
+/// What the pipelined search learns of the machine from its calls, for the split of the next
+/// one (work_split.hpp): how fast each thread of the team was, and what counting cost against
+/// filling. The split decides only which thread finds which pairs, never the output.
+struct SearchPace {
+  int team = 0;               // the team the paces were measured with (0: none yet)
+  std::vector<double> pace;   // per thread: its time per unit of work, relative to the team's
+  double count_cost[3] = {};  // per dimension: counting's time relative to filling (0: none yet)
+  // The last call's measurements, per thread: the time it took to count the tail it counted,
+  // and to fill its own range.
+  std::vector<double> count_time, fill_time;
+};
+
 /// The scratch space of the parallel search; it persists in the finder so that calls reuse it.
 struct SearchScratch {
+  SearchPace pace;
   Buffer<int> private_counts;         // per thread after the first: its countiac contributions
   Buffer<std::int64_t> block_pairs;   // block weights, then the ranges of the threads
   Buffer<double> block_estimates;     // per block: its expected pairs (the any-order slots)
@@ -27,7 +41,9 @@ struct SearchScratch {
 
   std::size_t bytes() const {
     return private_counts.bytes() + block_pairs.bytes() + block_estimates.bytes() + slots.bytes() +
-           chunk_bounds.bytes();
+           chunk_bounds.bytes() +
+           (pace.pace.capacity() + pace.count_time.capacity() + pace.fill_time.capacity()) *
+               sizeof(double);
   }
 };
 

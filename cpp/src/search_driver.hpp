@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 
 #include "output_slots.hpp"
 #include "parallel.hpp"
@@ -86,13 +87,14 @@ constexpr std::int64_t kParallelSearchMin = 20000;
 // The parallel search splits the particles into blocks, weighs them by their candidates (from
 // every kWeightSample-th particle, plus kParticleWork per particle) and gives each thread a
 // contiguous range of blocks (work_split.hpp). kCountCost[dim-1] is the time of counting a range
-// relative to filling it, measured on lattices (the counting filter stores nothing and evaluates
-// no kernel; the fill's share of kernel work per candidate grows with the dimension).
+// relative to filling it, as the pipelined search measured it on the benchmark's 10^6-particle
+// lattices (the counting filter stores nothing and evaluates no kernel); it serves the first
+// call, after which each call's own measurement refines it (learn_pace).
 constexpr std::int64_t kMinBlock = 1024;
 constexpr int kBlocksPerThread = 64;
 constexpr std::int64_t kWeightSample = 8;
 constexpr std::int64_t kParticleWork = 8;
-constexpr double kCountCost[3] = {0.15, 0.3, 0.4};
+constexpr double kCountCost[3] = {0.22, 0.3, 0.3};
 
 // The state a pipelined search shares among its threads.
 struct Pipeline {
@@ -108,6 +110,7 @@ struct Pipeline {
   std::atomic<std::int64_t>* at_mid = nullptr;  // per thread: its output position at its mid,
                                                 // -1 until it gets there
   int team = 1;                                 // the threads the region got
+  SearchPace* pace = nullptr;                   // the speeds learnt from the last calls
 };
 
 // The blocks and the scratch space for a search of n particles on up to `threads` threads.
@@ -128,6 +131,14 @@ inline Pipeline prepare(std::int64_t n, int threads, SearchScratch& scratch) {
     scratch.published_size = threads;
   }
   p.at_mid = scratch.published.get();
+  SearchPace& pace = scratch.pace;
+  if (pace.pace.size() < static_cast<std::size_t>(threads)) {
+    pace.pace.assign(static_cast<std::size_t>(threads), 1.0);
+    pace.count_time.assign(static_cast<std::size_t>(threads), 0.0);
+    pace.fill_time.assign(static_cast<std::size_t>(threads), 0.0);
+    pace.team = 0;
+  }
+  p.pace = &pace;
   return p;
 }
 
@@ -145,12 +156,14 @@ void weigh_blocks(const SearchInput& in, const Pipeline& p) {
   }
 }
 
-// The ranges of the team's threads, from the block weights (one thread runs this).
+// The ranges of the team's threads, from the block weights and the paces learnt for this team
+// (one thread runs this).
 inline void split_ranges(Pipeline& p, int team, double count_cost) {
   p.team = team;
   p.prefix[0] = 0;
   for (std::int64_t b = 0; b < p.blocks; ++b) p.prefix[b + 1] += p.prefix[b];
-  split_pipelined(p.prefix, p.blocks, team, count_cost, p.bounds, p.mid_blocks);
+  const double* pace = p.pace->team == team ? p.pace->pace.data() : nullptr;
+  split_pipelined(p.prefix, p.blocks, team, count_cost, pace, p.bounds, p.mid_blocks);
   // The first particle of a block; block `blocks` starts at n.
   const auto first = [&p](std::int64_t b) {
     std::int64_t i0, i1;
@@ -162,31 +175,88 @@ inline void split_ranges(Pipeline& p, int team, double count_cost) {
   for (int u = 0; u < team; ++u) p.at_mid[u].store(-1, std::memory_order_relaxed);
 }
 
-// Where thread t's pairs start in the output. Thread t >= 1 counts the tail of range t-1 (from
-// that thread's mid on), then waits for thread t-1 to publish its output position at the mid.
-// It spins rather than blocks: the split sized the tail so that the position arrives about when
-// the count ends, so the waits are short (with more threads than free cores a descheduled
-// thread makes the later ones spin until it runs again; the result is the same).
-template <class Walk, int Dim, bool kUniform>
-std::int64_t pipeline_offset(Isa isa, const SearchInput& in, const Pipeline& p, int t) {
-  if (t == 0) return 0;
-  const std::int64_t tail = count_pairs<Walk, Dim, kUniform>(isa, in, p.mids[t - 1], p.begins[t]);
+// Where thread t's pairs start in the output, once the tail of range t-1 has been counted:
+// thread t-1 publishes its output position at the mid. Thread t spins rather than blocks: the
+// split sized the tail so that the position arrives about when the count ends, so the waits are
+// short (with more threads than free cores a descheduled thread makes the later ones spin until
+// it runs again; the result is the same).
+inline std::int64_t wait_for_offset(const Pipeline& p, int t, std::int64_t tail) {
   std::int64_t at;
   while ((at = p.at_mid[t - 1].load(std::memory_order_acquire)) < 0) {
   }
   return at + tail;
 }
 
+// Seconds between two instants.
+inline double seconds_between(std::chrono::steady_clock::time_point a,
+                              std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// Learns from the last call's times (pace.count_time, pace.fill_time): each thread's time per
+// unit of work filling, relative to the team's mean, becomes its pace; the time per unit of work
+// counting, relative to filling on the same thread, the counting cost of dimension `dim`. Half
+// of the old values stays, so that one disturbed call moves the next split half way; the cost
+// stays within a factor 2 of `default_cost` (measured on lattices) and the paces within 4 of
+// each other's mean. A thread that had no work, or no measurable time, leaves all as it was.
+inline void learn_pace(const Pipeline& p, int dim, double default_cost) {
+  SearchPace& s = *p.pace;
+  const int team = p.team;
+  if (team < 2) return;
+  const auto work = [&p](std::int64_t a, std::int64_t b) {
+    return static_cast<double>(p.prefix[b] - p.prefix[a]);
+  };
+  double mean = 0.0;
+  for (int t = 0; t < team; ++t) {
+    const double w = work(p.bounds[t], p.bounds[t + 1]);
+    if (w <= 0.0 || s.fill_time[t] <= 0.0) return;
+    s.fill_time[t] /= w;  // now per unit of work
+    mean += s.fill_time[t] / team;
+  }
+  if (s.team != team) {
+    std::fill(s.pace.begin(), s.pace.begin() + team, 1.0);
+    s.team = team;
+  }
+  double sum = 0.0;
+  for (int t = 0; t < team; ++t) {
+    s.pace[t] = std::clamp(0.5 * s.pace[t] + 0.5 * s.fill_time[t] / mean, 0.25, 4.0);
+    sum += s.pace[t];
+  }
+  for (int t = 0; t < team; ++t) s.pace[t] *= team / sum;
+  double cost = 0.0;
+  int measured = 0;
+  for (int t = 1; t < team; ++t) {
+    const double w = work(p.mid_blocks[t - 1], p.bounds[t]);
+    if (w <= 0.0 || s.count_time[t] <= 0.0) continue;
+    cost += s.count_time[t] / w / s.fill_time[t];
+    ++measured;
+  }
+  if (measured == 0) return;
+  cost /= measured;
+  double& learnt = s.count_cost[dim - 1];
+  learnt = std::clamp(learnt > 0.0 ? 0.5 * (learnt + cost) : cost, 0.5 * default_cost,
+                      2.0 * default_cost);
+}
+
 // countiac += the counts of threads 1, 2, ... In index order thread u counted only from its
 // first particle on (every partner comes after the particle); in cell order (`everywhere`) it
-// may have counted any particle. A worksharing loop of the calling team.
+// may have counted any particle. The entries that some thread u >= 1 counted are split evenly
+// among the team, and each thread adds the private counts to its share one thread at a time
+// (a loop that vectorises). A worksharing loop of the calling team.
 inline void sum_counts(int* countiac, const Pipeline& p, bool everywhere) {
+  std::int64_t low = p.n;
+  for (int u = 1; u < p.team; ++u) low = std::min(low, everywhere ? 0 : p.begins[u]);
 #pragma omp for schedule(static)
-  for (std::int64_t i = 0; i < p.n; ++i) {
-    int sum = countiac[i];
-    for (int u = 1; u < p.team && (everywhere || p.begins[u] <= i); ++u)
-      sum += p.priv[static_cast<std::size_t>(u - 1) * p.n + i];
-    countiac[i] = sum;
+  for (int part = 0; part < p.team; ++part) {
+    std::int64_t i0, i1;
+    split_range(p.n - low, p.team, part, i0, i1);
+    i0 += low;
+    i1 += low;
+    for (int u = 1; u < p.team; ++u) {
+      const int* mine = p.priv + static_cast<std::size_t>(u - 1) * p.n;
+      for (std::int64_t i = std::max(i0, everywhere ? 0 : p.begins[u]); i < i1; ++i)
+        countiac[i] += mine[i];
+    }
   }
 }
 
@@ -200,19 +270,31 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
                               int* countiac, int threads, const std::int32_t* perm,
                               std::int32_t* rows, SearchScratch& scratch) {
   using Writer = WriteSink<Dim, Kind, kUniform, kKernel, Walk::kRuns>;
+  using Clock = std::chrono::steady_clock;
   const Isa isa = active_isa();
   const bool stream = n >= kStreamingStoresMin;
   Pipeline p = prepare(n, threads, scratch);
+  const double learnt_cost = p.pace->count_cost[Dim - 1];
+  const double count_cost = learnt_cost > 0.0 ? learnt_cost : kCountCost[Dim - 1];
 #pragma omp parallel num_threads(threads)
   {
     const int t = thread_index();
     weigh_blocks<Walk, Dim>(in, p);
 #pragma omp single
-    split_ranges(p, team_size(), kCountCost[Dim - 1]);
+    split_ranges(p, team_size(), count_cost);
     const std::int64_t begin = p.begins[t], mid = p.mids[t], stop = p.begins[t + 1];
-    const std::int64_t offset = pipeline_offset<Walk, Dim, kUniform>(isa, in, p, t);
+    // Thread t >= 1 counts the tail of range t-1 (from that thread's mid on) to learn where its
+    // own pairs start.
+    const Clock::time_point counting = Clock::now();
+    std::int64_t offset = 0;
+    if (t > 0) {
+      const std::int64_t tail = count_pairs<Walk, Dim, kUniform>(isa, in, p.mids[t - 1], begin);
+      p.pace->count_time[t] = seconds_between(counting, Clock::now());
+      offset = wait_for_offset(p, t, tail);
+    }
     int* counts = t == 0 ? countiac : p.priv + static_cast<std::size_t>(t - 1) * n;
     if (t > 0) std::fill(counts + (perm != nullptr ? 0 : begin), counts + n, 0);
+    const Clock::time_point filling = Clock::now();
     Writer sink(in, out, counts, offset, stream, perm);
     sink.rows = rows;
     // Up to the mid, where sink.k is the output position of the tail that thread t + 1 counted.
@@ -220,10 +302,12 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
     p.at_mid[t].store(sink.k, std::memory_order_release);
     scan_particles<Walk, Dim, kUniform>(isa, in, mid, stop, sink);
     sink.finish();
+    p.pace->fill_time[t] = seconds_between(filling, Clock::now());
     p.filled[t] = sink.k;
 #pragma omp barrier
     sum_counts(countiac, p, perm != nullptr);
   }
+  learn_pace(p, Dim, kCountCost[Dim - 1]);
   return p.filled[p.team - 1];
 }
 
@@ -351,7 +435,8 @@ std::int64_t slotted_search(const SearchInput& in, std::int64_t n, const SearchO
       for (std::int64_t b = 0; b < p.blocks; ++b) p.prefix[b + 1] += p.prefix[b];
       chunks =
           std::min<std::int64_t>(p.blocks, static_cast<std::int64_t>(p.team) * kChunksPerThread);
-      split_pipelined(p.prefix, p.blocks, static_cast<int>(chunks), 0.0, chunk_bounds, chunk_mids);
+      split_pipelined(p.prefix, p.blocks, static_cast<int>(chunks), 0.0, nullptr, chunk_bounds,
+                      chunk_mids);
       plan_slots(estimate, chunk_bounds, static_cast<int>(chunks), out.capacity, slots);
     }
     // Thread t >= 1 counts into its own array from its first chunk on: the chunks come in order,

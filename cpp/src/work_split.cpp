@@ -15,25 +15,31 @@ std::int64_t boundary(const std::int64_t* prefix, std::int64_t blocks, std::int6
   return std::min<std::int64_t>(hit - prefix, blocks);
 }
 
-// Greedy ranges for a time budget tau: each thread takes blocks until its work reaches tau.
+// The pace of thread t: its time per unit of work (1 for all when pace is null).
+double pace_of(const double* pace, int t) {
+  return pace != nullptr ? pace[t] : 1.0;
+}
+
+// Greedy ranges for a time budget tau: each thread takes blocks until its time reaches tau.
 // Returns the last thread's finishing time beyond tau (<= 0 when tau is enough).
 double greedy(const std::int64_t* prefix, std::int64_t blocks, int threads, double count_cost,
-              double tau, std::int64_t* bounds, std::int64_t* mids) {
+              const double* pace, double tau, std::int64_t* bounds, std::int64_t* mids) {
   const auto work = [prefix](std::int64_t a, std::int64_t b) {
     return static_cast<double>(prefix[b] - prefix[a]);
   };
   bounds[0] = 0;
   double start = 0.0;  // Q(t): when thread t can start filling
   for (int t = 0; t + 1 < threads; ++t) {
+    const double r = pace_of(pace, t), count = count_cost * pace_of(pace, t + 1);
     const std::int64_t a = bounds[t];
-    const std::int64_t b = boundary(prefix, blocks, a, tau - start);
+    const std::int64_t b = boundary(prefix, blocks, a, (tau - start) / r);
     bounds[t + 1] = b;
     // The mid where thread t reaches it as thread t + 1 finishes counting the tail after it:
-    // start + W(a, m) = c W(m, b), at the block boundary nearest to it.
-    const double ahead = (count_cost * work(a, b) - start) / (1.0 + count_cost);
+    // start + r W(a, m) = count W(m, b), at the block boundary nearest to it.
+    const double ahead = (count * work(a, b) - start) / (r + count);
     std::int64_t m = boundary(prefix, b, a, ahead);
     const auto ready = [&](std::int64_t mid) {
-      return std::max(start + work(a, mid), count_cost * work(mid, b));
+      return std::max(start + r * work(a, mid), count * work(mid, b));
     };
     if (m > a && ready(m - 1) <= ready(m)) --m;
     mids[t] = m;
@@ -41,30 +47,33 @@ double greedy(const std::int64_t* prefix, std::int64_t blocks, int threads, doub
   }
   bounds[threads] = blocks;
   mids[threads - 1] = blocks;
-  return start + work(bounds[threads - 1], blocks) - tau;
+  return start + pace_of(pace, threads - 1) * work(bounds[threads - 1], blocks) - tau;
 }
 
 }  // namespace
 
 void split_pipelined(const std::int64_t* prefix, std::int64_t blocks, int threads,
-                     double count_cost, std::int64_t* bounds, std::int64_t* mids) {
+                     double count_cost, const double* pace, std::int64_t* bounds,
+                     std::int64_t* mids) {
   if (threads <= 1) {
     bounds[0] = 0;
     bounds[1] = blocks;
     mids[0] = blocks;
     return;
   }
+  double slowest = 1.0;
+  for (int t = 0; pace != nullptr && t < threads; ++t) slowest = std::max(slowest, pace[t]);
   // Bisection on the common finishing time.
-  double lo = 0.0, hi = static_cast<double>(prefix[blocks]) * (1.0 + count_cost) + 1.0;
+  double lo = 0.0, hi = static_cast<double>(prefix[blocks]) * (1.0 + count_cost) * slowest + 1.0;
   for (int iteration = 0; iteration < 60; ++iteration) {
     const double mid = 0.5 * (lo + hi);
-    if (greedy(prefix, blocks, threads, count_cost, mid, bounds, mids) <= 0.0) {
+    if (greedy(prefix, blocks, threads, count_cost, pace, mid, bounds, mids) <= 0.0) {
       hi = mid;
     } else {
       lo = mid;
     }
   }
-  greedy(prefix, blocks, threads, count_cost, hi, bounds, mids);
+  greedy(prefix, blocks, threads, count_cost, pace, hi, bounds, mids);
 }
 
 }  // namespace bgrid::detail

@@ -153,6 +153,27 @@ TEST(PairFinder, SameResultForOneAndTwoThreads) {
   }
 }
 
+// The pipelined split of the canonical search learns each thread's speed and the cost of counting
+// from its last calls, so that successive calls split the particles differently (most of all
+// with more threads than cores); every call still gives the one-thread bits.
+TEST(PairFinder, RepeatedCallsGiveTheSameBitsAsTheSplitLearns) {
+  for (int dim = 1; dim <= 3; ++dim) {
+    const int per_axis = dim == 1 ? 120000 : (dim == 2 ? 260 : 42);
+    const PointSet s = bgrid_test::lattice(dim, per_axis, 1.0, dim == 3 ? 1.0 : 1.3);
+    bgrid::PairFinder one;
+    one.set_threads(1);
+    const PairListData a = run_finder(one, s, 1, 16 * s.n);
+    for (int threads : {2, 3}) {
+      bgrid::PairFinder many;
+      many.set_threads(threads);
+      for (int call = 0; call < 6; ++call)
+        expect_same_pairs(a, run_finder(many, s, 1, 16 * s.n),
+                          "dim " + std::to_string(dim) + ", " + std::to_string(threads) +
+                              " threads, call " + std::to_string(call));
+    }
+  }
+}
+
 // The same, checked against the oracle on a size the oracle can afford, with divisions chosen so
 // that many particles sit near cell faces.
 TEST(PairFinder, ParallelPathMatchesBruteForce) {
