@@ -305,10 +305,10 @@ void fill_kernel(const double* x, const double* h, double h0, std::int64_t n,
 #pragma omp parallel num_threads(parts)
   {
     const int chunks = team_size() * kChunksPerThread;
-    for (int c; (c = next_chunk.fetch_add(1, std::memory_order_relaxed)) < chunks;) {
+    for_each_chunk(next_chunk, chunks, [&](int c) {
       const std::int64_t r0 = first_row(row_start, n, chunks, c);
       const std::int64_t r1 = first_row(row_start, n, chunks, c + 1);
-      if (r0 >= r1) continue;
+      if (r0 >= r1) return;
 #if BGRID_X86_SIMD
       if (isa == Isa::kAvx512) {
         fill_avx512<Dim, Kind, kUniform>(x, h, h0, r0, r1, row_start, stream, out);
@@ -321,7 +321,7 @@ void fill_kernel(const double* x, const double* h, double h0, std::int64_t n,
       (void)isa;
       fill_generic<Dim, Kind, kUniform>(x, h, h0, r0, r1, row_start, stream, out);
 #endif
-    }
+    });
     if (stream) stream_fence();
   }
 }
@@ -342,7 +342,7 @@ void fill_pairs(std::int64_t n, const std::int32_t* row_start, int parts, const 
 #pragma omp parallel num_threads(parts)
   {
     const int chunks = team_size() * kChunksPerThread;
-    for (int c; (c = next_chunk.fetch_add(1, std::memory_order_relaxed)) < chunks;) {
+    for_each_chunk(next_chunk, chunks, [&](int c) {
       const std::int64_t r0 = first_row(row_start, n, chunks, c);
       const std::int64_t r1 = first_row(row_start, n, chunks, c + 1);
       for (std::int64_t i = r0; i < r1; ++i) {
@@ -350,7 +350,7 @@ void fill_pairs(std::int64_t n, const std::int32_t* row_start, int parts, const 
         sort_row_generic(out.pair_j + s, e - s);
         std::fill(out.pair_i + s, out.pair_i + e, static_cast<int>(i + 1));
       }
-    }
+    });
   }
 }
 

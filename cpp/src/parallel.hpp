@@ -2,6 +2,7 @@
 #ifndef BGRID_SRC_PARALLEL_HPP
 #define BGRID_SRC_PARALLEL_HPP
 
+#include <atomic>
 #include <cstdint>
 
 #ifdef _OPENMP
@@ -43,6 +44,15 @@ inline void split_range(std::int64_t n, int parts, int part, std::int64_t& begin
   const std::int64_t q = n / parts, r = n % parts;
   begin = part * q + (part < r ? part : r);
   end = begin + q + (part < r ? 1 : 0);
+}
+
+/// Calls body(c) for the chunks c = 0, 1, ..., chunks - 1 that the calling thread takes from the
+/// shared counter `next` (zero before the first thread takes one): each thread takes the next
+/// chunk when it has finished its last, so a thread on a slower or busier core takes fewer. The
+/// caller makes what a chunk does independent of who takes it.
+template <class Index, class Body>
+inline void for_each_chunk(std::atomic<Index>& next, Index chunks, Body&& body) {
+  for (Index c; (c = next.fetch_add(1, std::memory_order_relaxed)) < chunks;) body(c);
 }
 
 }  // namespace bgrid::detail

@@ -443,7 +443,7 @@ std::int64_t slotted_search(const SearchInput& in, std::int64_t n, const SearchO
     // and every partner of a particle comes after it.
     int* counts = t == 0 ? countiac : p.priv + static_cast<std::size_t>(t - 1) * n;
     std::int64_t begin = n;
-    for (std::int64_t c; (c = next_chunk.fetch_add(1, std::memory_order_relaxed)) < chunks;) {
+    for_each_chunk(next_chunk, chunks, [&](std::int64_t c) {
       const std::int64_t i0 = first(c), i1 = first(c + 1);
       if (begin == n && t > 0) std::fill(counts + i0, counts + n, 0);
       begin = std::min(begin, i0);
@@ -457,7 +457,7 @@ std::int64_t slotted_search(const SearchInput& in, std::int64_t n, const SearchO
       slot.found = sink.k - slot.at;
       slot.over_particle = sink.over_particle;
       slot.over_skip = sink.over_skip;
-    }
+    });
     p.begins[t] = t == 0 ? 0 : begin;
 #pragma omp barrier
     sum_counts(countiac, p, false);
