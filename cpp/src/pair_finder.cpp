@@ -272,15 +272,13 @@ struct PairFinder::Impl {
   }
 
   // The particles sorted into the run grid planned in `runs` (run_grid.hpp), and the search's
-  // input on it (`local`: index_order_is_local). Zeroes the counts by cell order.
+  // input on it (`local`: index_order_is_local).
   template <int Dim>
   SearchInput prepare_runs(const Particles& p, double scale, bool uniform, int parts,
                            const Bounds& bounds, bool local) {
     const std::int64_t n = p.n;
     detail::build_run_grid<Dim>(p.x, uniform ? nullptr : p.h, n, bounds, parts, local, runs);
     for (int d = 0; d < Dim; ++d) used[d] = runs.n[d];
-    int* counts = cell_counts.ensure(n);
-    std::fill(counts, counts + n, 0);
     SearchInput in;
     for (int d = 0; d < Dim; ++d) in.axis[d] = runs.xs.data() + static_cast<std::size_t>(d) * n;
     in.filter.h = uniform ? p.h : runs.hs.data();
@@ -305,11 +303,41 @@ struct PairFinder::Impl {
     const int parts = n >= kParallelGridMin ? threads : 1;
     const bool local = detail::index_order_is_local<Dim>(p.x, n, bounds, runs);
     const SearchInput in = prepare_runs<Dim>(p, scale, uniform, parts, bounds, local);
-    int* counts = cell_counts.data();
+    int* counts = zeroed_cell_counts(n);
     const SearchOutput so = search_output(out);
     detail::SearchOptions options = search_options(kind, uniform, threads);
     const std::int64_t total = detail::search_runs<Dim>(in, n, so, counts, options, search_scratch);
     detail::scatter_counts(counts, runs.perm.data(), n, parts, out.countiac);
+    return finish(total, out);
+  }
+
+  // countiac by the run grid's numbering, zeroed.
+  int* zeroed_cell_counts(std::int64_t n) {
+    int* counts = cell_counts.ensure(n);
+    std::fill(counts, counts + n, 0);
+    return counts;
+  }
+
+  // The canonical order for particles numbered in increasing x (1-D): the run grid's stable sort
+  // leaves them where they are (its numbering is the caller's), so each particle's partners in
+  // its half stencil come after it and in increasing index, and the any-order search in cell
+  // order is the canonical one; it counts straight into countiac. Should the sort have moved a
+  // particle after all, the search by rows serves.
+  template <int Dim>
+  Status find_canonical_in_cell_order(const Particles& p, KernelType kind, double scale,
+                                      bool uniform, int threads, const Bounds& bounds,
+                                      PairList& out) {
+    const std::int64_t n = p.n;
+    const int parts = n >= kParallelGridMin ? threads : 1;
+    const SearchInput in = prepare_runs<Dim>(p, scale, uniform, parts, bounds, true);
+    if (!runs.in_place)
+      return find_canonical_on_runs<Dim>(p, kind, scale, uniform, threads, bounds, out);
+    std::fill(out.countiac, out.countiac + n, 0);
+    const SearchOutput so = search_output(out);
+    detail::SearchOptions options = search_options(kind, uniform, threads);
+    options.caller_order = true;
+    const std::int64_t total =
+        detail::search_runs<Dim>(in, n, so, out.countiac, options, search_scratch);
     return finish(total, out);
   }
 
@@ -325,7 +353,7 @@ struct PairFinder::Impl {
     const int parts = n >= kParallelGridMin ? threads : 1;
     // find_dim came here because the numbering does not follow space.
     const SearchInput in = prepare_runs<Dim>(p, scale, uniform, parts, bounds, false);
-    int* counts = cell_counts.data();
+    int* counts = zeroed_cell_counts(n);
     detail::SearchOptions options = search_options(kind, uniform, threads);
     options.pairs_only = true;
     detail::RowScratch& rs = row_scratch;
@@ -401,8 +429,9 @@ struct PairFinder::Impl {
     const double scale = support_scale(kind);
     // With automatic divisions the run grid serves any order, and the canonical order too when
     // the caller's numbering does not follow space (then the bounding grid's search in that
-    // order would miss the cache at every step). Otherwise, or when the run grid would be too
-    // large, the bounding grid.
+    // order would miss the cache at every step), or when in 1-D it runs in increasing x (then
+    // the run grid's cell order is the caller's order, and its search costs what any order
+    // does). Otherwise, or when the run grid would be too large, the bounding grid.
     const std::array<int, 3>& req = requested[Dim - 1];
     const bool automatic =
         std::all_of(req.begin(), req.begin() + Dim, [](int v) { return v == 0; });
@@ -411,6 +440,8 @@ struct PairFinder::Impl {
     if (automatic && detail::plan_run_grid(Dim, bounds, reach, detail::max_cells(n), runs)) {
       if (order == Order::kAny)
         return find_any_on_runs<Dim>(p, kind, scale, uniform, threads, bounds, out);
+      if (Dim == 1 && std::is_sorted(p.x, p.x + n))
+        return find_canonical_in_cell_order<Dim>(p, kind, scale, uniform, threads, bounds, out);
       if (!detail::index_order_is_local<Dim>(p.x, n, bounds, runs))
         return find_canonical_on_runs<Dim>(p, kind, scale, uniform, threads, bounds, out);
     }

@@ -58,6 +58,10 @@ struct SearchOptions {
   // order (any order), or in the caller's order through in.rank (canonical order).
   const std::int32_t* perm = nullptr;
   std::int32_t* rows = nullptr;  // when set: rows[i] = the number of pairs of particle i
+  // A run grid whose numbering is the caller's (its perm is the identity): every particle's
+  // partners come after it and in increasing index, so the run search in cell order gives the
+  // canonical order, and it runs as the search in the caller's order does (pipelined).
+  bool caller_order = false;
 };
 
 /**
@@ -80,7 +84,8 @@ std::int64_t search_pairs(const SearchInput& in, std::int64_t n, const SearchOut
  * The same on a run grid (run_grid.hpp; the run fields of `in`), in any order: each pair once,
  * pair_i < pair_j, every value as search_pairs computes it; the order of the pairs depends on the
  * thread count. options.perm must be null: countiac is counted by the grid's numbers
- * (in.run_perm gives the caller's).
+ * (in.run_perm gives the caller's). With options.caller_order (in.run_perm is the identity) the
+ * pairs are in canonical order, the same for every thread count.
  *
  * May throw std::bad_alloc (the scratch space grows).
  */

@@ -121,8 +121,39 @@ void cursors_from_counts(std::int32_t* counts, std::int64_t groups, int parts,
   first[groups] = at;
 }
 
+// cursors_from_counts over all cells by a team of `team` threads, called by each of them
+// (`part`: its number): each thread sets the cursors of its own range of cells, after the sum of
+// the ranges before it (range_sums: team values, shared). Where the numbering follows space,
+// each thread's range holds most of its own particles, so that their cursors stay in its cache.
+void cursors_in_parallel(std::int32_t* counts, std::int64_t cells, int team, int part,
+                         std::int64_t* range_sums, std::int64_t* first) {
+  std::int64_t c0, c1;
+  split_range(cells, team, part, c0, c1);
+  std::int64_t sum = 0;
+  for (int p = 0; p < team; ++p) {
+    const std::int32_t* cnt = counts + static_cast<std::size_t>(p) * cells;
+    for (std::int64_t c = c0; c < c1; ++c) sum += cnt[c];
+  }
+  range_sums[part] = sum;
+#pragma omp barrier
+  std::int64_t at = 0;
+  for (int q = 0; q < part; ++q) at += range_sums[q];
+  for (std::int64_t c = c0; c < c1; ++c) {
+    first[c] = at;
+    for (int p = 0; p < team; ++p) {
+      std::int32_t& v = counts[static_cast<std::size_t>(p) * cells + c];
+      const std::int32_t here = v;
+      v = static_cast<std::int32_t>(at);
+      at += here;
+    }
+  }
+  if (part == team - 1) first[cells] = at;
+#pragma omp barrier
+}
+
 // One counting sort by cell, `parts` threads each counting its own range of particles: where
 // the numbering follows space, each thread's counts, cursors and copies stream through memory.
+// Notes in g.in_place whether every particle kept its number.
 template <int Dim>
 void sort_in_one_pass(const double* x, const double* h, std::int64_t n, const CellMap<Dim>& map,
                       int parts, RunGrid& g) {
@@ -134,8 +165,10 @@ void sort_in_one_pass(const double* x, const double* h, std::int64_t n, const Ce
   std::int32_t* perm = g.perm.ensure(n);
   double* xs = g.xs.ensure(static_cast<std::size_t>(n) * Dim);
   double* hs = h != nullptr ? g.hs.ensure(n) : nullptr;
+  std::int64_t* range_sums = g.part_sums.ensure(static_cast<std::size_t>(parts));
+  int moved = 0;
 
-#pragma omp parallel num_threads(parts)
+#pragma omp parallel num_threads(parts) reduction(| : moved)
   {
     // The team may be smaller than asked for: its size, not `parts`, splits the work.
     const int part = thread_index(), team = team_size();
@@ -145,13 +178,13 @@ void sort_in_one_pass(const double* x, const double* h, std::int64_t n, const Ce
     std::memset(mine, 0, sizeof(std::int32_t) * cells);
     map.count(x, j0, j1, 0, cell, mine);
 #pragma omp barrier
-#pragma omp single
-    cursors_from_counts(counts, cells, team, start);
+    cursors_in_parallel(counts, cells, team, part, range_sums, start);
     for (std::int64_t j = j0; j < j1; ++j) {
       const std::int32_t c = cell[j];
       const std::int32_t k = mine[c]++;
       perm[k] = static_cast<std::int32_t>(j);
       sorted_cell[k] = c;
+      moved |= k != j ? 1 : 0;
     }
     // The coordinates are gathered rather than scattered with the particles: for a numbering
     // that follows space both stream, and the gather writes one array at a time.
@@ -163,6 +196,7 @@ void sort_in_one_pass(const double* x, const double* h, std::int64_t n, const Ce
       if (hs != nullptr) hs[a] = h[j];
     }
   }
+  g.in_place = moved == 0;
 }
 
 // Below this many cells per bucket the two-pass sort makes no buckets smaller.
@@ -196,6 +230,8 @@ void sort_in_two_passes(const double* x, const double* h, std::int64_t n, const 
   std::int32_t* perm = g.perm.ensure(n);
   double* xs = g.xs.ensure(static_cast<std::size_t>(n) * Dim);
   double* hs = kH ? g.hs.ensure(n) : nullptr;
+  // Used for numberings that do not follow space, which the sort moves.
+  g.in_place = false;
 
 #pragma omp parallel num_threads(parts)
   {

@@ -9,7 +9,8 @@
 // fill. The bounding grid (bounding_grid.hpp) stays the search of the canonical order where the
 // caller's numbering follows space: its outer lists give each particle its partners already
 // sorted. Where it does not, the canonical order comes from this grid's search and a sort of
-// each row (canonical_rows.hpp).
+// each row (canonical_rows.hpp); and where the sort leaves every particle in place (in 1-D,
+// particles numbered in increasing x), from this grid's search as it is.
 #ifndef BGRID_SRC_RUN_GRID_HPP
 #define BGRID_SRC_RUN_GRID_HPP
 
@@ -33,14 +34,16 @@ struct RunGrid {
                                                 // cursors
   Buffer<std::int64_t> bucket_start;            // the two-pass sort's first record per bucket
   Buffer<double> records;                       // the two-pass sort's particles, by bucket
+  Buffer<std::int64_t> part_sums;               // the one-pass sort's per-thread sums
   Buffer<std::int32_t> perm;                    // new number -> caller's index
+  bool in_place = false;                        // perm is known to be the identity
   Buffer<double> xs;                            // Dim * n: axis d of new number a at xs[d * n + a]
   Buffer<double> hs;                            // per new number: h (variable h only)
 
   double bytes() const {
     return static_cast<double>(cell.bytes() + sorted_cell.bytes() + start.bytes() + counts.bytes() +
-                               bucket_start.bytes() + records.bytes() + perm.bytes() + xs.bytes() +
-                               hs.bytes());
+                               bucket_start.bytes() + records.bytes() + part_sums.bytes() +
+                               perm.bytes() + xs.bytes() + hs.bytes());
   }
 };
 
@@ -68,6 +71,8 @@ bool index_order_is_local(const double* x, std::int64_t n, const Bounds& bounds,
  * cell;
  * otherwise two, by buckets of cells and then by cell within each, so that neither reads or
  * writes at random in arrays larger than the caches. The result is the same either way.
+ * g.in_place tells whether the one-pass sort left every particle where it was (then perm is the
+ * identity); after the two-pass sort it is false.
  *
  * May throw std::bad_alloc.
  */

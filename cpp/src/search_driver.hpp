@@ -486,23 +486,25 @@ std::int64_t search(const SearchInput& in, std::int64_t n, const SearchOutput& o
   const bool stream = n >= kStreamingStoresMin;
   if constexpr (Walk::kRuns) {
     // Any order on a run grid: in slots on several threads (nothing is counted ahead).
-    if (threads > 1 && n >= kParallelSearchMin)
-      return slotted_search<Walk, Dim, Kind, kUniform, kKernel>(in, n, out, countiac, threads,
-                                                                scratch);
-    SlotSink<Dim, Kind, kUniform, kKernel> sink(in, out, countiac, 0, stream);
-    scan_particles<Walk, Dim, kUniform>(active_isa(), in, 0, n, sink);
-    sink.finish();
-    return sink.k;
-  } else {
-    if (threads > 1 && n >= kParallelSearchMin)
-      return pipelined_search<Walk, Dim, Kind, kUniform, kKernel>(in, n, out, countiac, threads,
-                                                                  o.perm, o.rows, scratch);
-    WriteSink<Dim, Kind, kUniform, kKernel> sink(in, out, countiac, 0, stream, o.perm);
-    sink.rows = o.rows;
-    scan_particles<Walk, Dim, kUniform>(active_isa(), in, 0, n, sink);
-    sink.finish();
-    return sink.k;
+    if (!o.caller_order) {
+      if (threads > 1 && n >= kParallelSearchMin)
+        return slotted_search<Walk, Dim, Kind, kUniform, kKernel>(in, n, out, countiac, threads,
+                                                                  scratch);
+      SlotSink<Dim, Kind, kUniform, kKernel> sink(in, out, countiac, 0, stream);
+      scan_particles<Walk, Dim, kUniform>(active_isa(), in, 0, n, sink);
+      sink.finish();
+      return sink.k;
+    }
   }
+  // The canonical order: in the caller's order, pipelined on several threads.
+  if (threads > 1 && n >= kParallelSearchMin)
+    return pipelined_search<Walk, Dim, Kind, kUniform, kKernel>(in, n, out, countiac, threads,
+                                                                o.perm, o.rows, scratch);
+  WriteSink<Dim, Kind, kUniform, kKernel, Walk::kRuns> sink(in, out, countiac, 0, stream, o.perm);
+  sink.rows = o.rows;
+  scan_particles<Walk, Dim, kUniform>(active_isa(), in, 0, n, sink);
+  sink.finish();
+  return sink.k;
 }
 
 template <class Walk, int Dim, KernelType Kind>

@@ -449,6 +449,54 @@ TEST(Order, Large1DJitteredShuffledLattice) {
             "1-D jittered shuffled lattice", 200);
 }
 
+// Particles numbered in increasing x (1-D): the run grid's sort leaves them in place, and the
+// canonical order comes from its search in cell order (pair_finder.cpp). Against the bounding
+// grid's search in the caller's order (explicit divisions), bit for bit in every array, on 1, 2
+// and 3 threads, one h and h per particle, with coincident particles; and against the oracle.
+TEST(Order, Sorted1DCanonicalMatchesTheBoundingGrid) {
+  for (const int n : {900, 60000}) {
+    for (const bool each : {false, true}) {
+      PointSet s = jittered(lattice_set(1, n), 0.125, 0.45, 31);
+      for (int k = 3; k < n; k += 7) s.x[k] = s.x[k - 1];  // coincident neighbours
+      std::sort(s.x.begin(), s.x.end());
+      if (each) s = with_h_each(s, 32);
+      const std::string what = "n " + std::to_string(n) + (each ? ", h per particle" : ", one h");
+      SCOPED_TRACE(what);
+      for (const int skf : {1, 3}) {
+        PairFinder grid;
+        const int divisions[1] = {n / 8};
+        ASSERT_EQ(grid.set_divisions(1, divisions), Status::kOk);
+        const int capacity = required_pairs(grid, s, skf, {Order::kCanonical, 1, false});
+        const Result want = run(grid, s, skf, {Order::kCanonical, 1, false}, capacity, 3);
+        expect_canonical(s, want, "bounding grid");
+        if (n < 1000) expect_oracle(s, skf, want, "bounding grid");
+        PairFinder runs;
+        for (const int threads : {1, 2, 3}) {
+          for (const bool pairs_only : {false, true}) {
+            const Result got =
+                run(runs, s, skf, {Order::kCanonical, threads, pairs_only}, capacity, 3);
+            const std::string t = ", skf " + std::to_string(skf) + ", " + std::to_string(threads) +
+                                  " thread(s)" + (pairs_only ? ", pairs only" : "");
+            ASSERT_EQ(got.status, Status::kOk) << t;
+            EXPECT_EQ(got.niac, want.niac) << t;
+            EXPECT_TRUE(got.pi == want.pi && got.pj == want.pj) << "the pairs differ" << t;
+            EXPECT_EQ(got.countiac, want.countiac) << t;
+            if (!pairs_only) {
+              EXPECT_TRUE(std::equal(got.w.begin(), got.w.end(), want.w.begin(),
+                                     [](double a, double b) { return bits(a) == bits(b); }))
+                  << "w differs" << t;
+              EXPECT_TRUE(std::equal(got.dwdx.begin(), got.dwdx.end(), want.dwdx.begin(),
+                                     [](double a, double b) { return bits(a) == bits(b); }))
+                  << "dwdx differs" << t;
+            }
+            expect_guard_intact(s, got, "run grid" + t);
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST(Order, Large2DJitteredShuffledLattice) {
   // 374^2 = 139,876 particles, one h.
   check_set(shuffled(jittered(lattice_set(2, 374), 0.125, 0.25, 24), 25), 1,

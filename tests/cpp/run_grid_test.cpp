@@ -113,4 +113,40 @@ TEST(RunGrid, SortMatchesAStableSortByCell) {
   check_both_numberings<3>(bgrid_test::random_box(3, 30000, 1.0, 0.01, 5), 0.01, "3-D sparse box");
 }
 
+// in_place (which lets the canonical order come from the search in cell order) only when the
+// sort kept every particle's number: particles in increasing x, in one part or several, and
+// two of them swapped within their cell (the sort keeps the caller's order within a cell); not
+// once two particles of different cells swap, and never after the two-pass sort.
+TEST(RunGrid, InPlaceOnlyWhenNoParticleMoves) {
+  PointSet s = bgrid_test::lattice(1, 30000, 0.125, 0.125);
+  for (int j = 5; j < s.n; j += 9) s.x[j] = s.x[j - 1];  // equal x keep their order
+  const Bounds b = bounds_of(s);
+  for (int parts : {1, 2, 3}) {
+    SCOPED_TRACE(std::to_string(parts) + " part(s)");
+    RunGrid g;
+    ASSERT_TRUE(bgrid::detail::plan_run_grid(1, b, 0.25, std::int64_t{1} << 30, g));
+    bgrid::detail::build_run_grid<1>(s.x.data(), nullptr, s.n, b, parts, true, g);
+    EXPECT_TRUE(g.in_place);
+    // Two neighbours with different x in one cell, near the middle.
+    const double inv = g.n[0] / (b.hi[0] - b.lo[0]);
+    const auto cell = [&](double v) {
+      return bgrid::detail::cell_of(v, b.lo[0], inv, g.n[0] - 1.0);
+    };
+    int k = s.n / 2;
+    while (!(s.x[k] < s.x[k + 1] && cell(s.x[k]) == cell(s.x[k + 1]))) ++k;
+    PointSet t = s;
+    std::swap(t.x[k], t.x[k + 1]);
+    bgrid::detail::build_run_grid<1>(t.x.data(), nullptr, t.n, b, parts, true, g);
+    EXPECT_TRUE(g.in_place) << "swapped within a cell";
+    for (const int at : {0, 14999, 29900}) {
+      t = s;
+      std::swap(t.x[at], t.x[at + 99]);
+      bgrid::detail::build_run_grid<1>(t.x.data(), nullptr, t.n, b, parts, true, g);
+      EXPECT_FALSE(g.in_place) << "swapped at " << at;
+    }
+    bgrid::detail::build_run_grid<1>(s.x.data(), nullptr, s.n, b, parts, false, g);
+    EXPECT_FALSE(g.in_place) << "two passes";
+  }
+}
+
 }  // namespace
