@@ -32,9 +32,8 @@ using detail::GridLayout;
 using detail::SearchInput;
 using detail::SearchOutput;
 
-// Below this many particles the input scans and the grid run on one thread: a parallel region
-// costs more than it saves. The output does not depend on it.
-constexpr std::int64_t kParallelGridMin = 50000;
+// The input scans and the grids run on several threads from the size the search does on.
+constexpr std::int64_t kParallelGridMin = detail::kParallelMin;
 
 // The caller's coordinates x(dim, n), column-major as Fortran stores them: column j is particle
 // j + 1.

@@ -11,6 +11,13 @@
 
 namespace bgrid::detail {
 
+/// Below this many particles every phase of a find runs on one thread: a parallel region costs
+/// more than it saves. One threshold for all phases, because a phase on one thread between
+/// parallel ones runs beside the team's idle threads, which spin for a while before they sleep:
+/// on this project's 2-vCPU machine the grid of the 200^2 lattice took 0.57 ms alone and
+/// 1.18 ms beside a spinning thread. The output does not depend on it.
+inline constexpr std::int64_t kParallelMin = 20000;
+
 /// The number of threads a parallel region would get by default.
 inline int default_threads() {
 #ifdef _OPENMP

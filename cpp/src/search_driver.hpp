@@ -80,9 +80,8 @@ std::int64_t count_pairs(Isa isa, const SearchInput& in, std::int64_t i0, std::i
   return count_generic<Walk, Dim, kUniform>(in, i0, i1);
 }
 
-// Below this many particles the search runs on one thread: a parallel region costs more than
-// it saves. The output does not depend on it.
-constexpr std::int64_t kParallelSearchMin = 20000;
+// Below this many particles the search runs on one thread (parallel.hpp).
+constexpr std::int64_t kParallelSearchMin = kParallelMin;
 
 // The parallel search splits the particles into blocks, weighs them by their candidates (from
 // every kWeightSample-th particle, plus kParticleWork per particle) and gives each thread a

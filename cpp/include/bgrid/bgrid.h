@@ -118,8 +118,10 @@ int bgrid_set_pairs_only(bgrid_finder* finder, int on);
  * bits from a canonical run; they are no longer byte-identical to the legacy code's.
  *
  * With automatic divisions, BGRID_ORDER_ANY searches cells one support radius wide instead of
- * the bounding grid (bgrid_divisions_used reports them), unless those would outnumber
- * 4n + 65536 (far outliers); requested divisions keep the bounding grid in both orders.
+ * the bounding grid (bgrid_divisions_used reports them), and so does the canonical order where
+ * the numbering does not follow space or, in 1-D, runs in increasing x; unless those cells
+ * would outnumber 4n + 65536 (far outliers). Requested divisions keep the bounding grid in both
+ * orders.
  *
  * @param order  BGRID_ORDER_CANONICAL (0) or BGRID_ORDER_ANY (1)
  * @return BGRID_OK or BGRID_ERROR_INVALID_ARGUMENT (finder NULL or another order; the setting

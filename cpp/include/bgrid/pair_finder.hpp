@@ -142,8 +142,9 @@ class PairFinder {
    * and the same countiac, in an order of the finder's choosing that may change with the thread
    * count: a user's sums over pairs then run in another order and differ in the last bits.
    * With automatic divisions, kAny searches cells one support radius wide instead of the
-   * bounding grid (divisions_used() reports them), unless those would outnumber 4n + 65536
-   * (far outliers); requested divisions keep the bounding grid in both orders.
+   * bounding grid (divisions_used() reports them), and so does kCanonical where the numbering
+   * does not follow space or, in 1-D, runs in increasing x; unless those cells would outnumber
+   * 4n + 65536 (far outliers). Requested divisions keep the bounding grid in both orders.
    */
   enum class Order { kCanonical = 0, kAny = 1 };
 
