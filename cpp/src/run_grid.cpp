@@ -103,13 +103,14 @@ bool index_order_is_local(const double* x, std::int64_t n, const Bounds& bounds,
 namespace {
 
 // The cursors of a stable counting sort of `parts` parts into `groups` groups (cells or
-// buckets): counts[p * groups + g], part p's particles of group g, becomes where the first of
-// them goes, after the same group's particles of the parts before (so that every group keeps
-// the caller's order); first[g] is where group g starts, first[groups] the total.
-void cursors_from_counts(std::int32_t* counts, std::int64_t groups, int parts,
-                         std::int64_t* first) {
-  std::int64_t at = 0;
-  for (std::int64_t g = 0; g < groups; ++g) {
+// buckets), for the groups [g0, g1): counts[p * groups + g], part p's particles of group g,
+// becomes where the first of them goes, after the same group's particles of the parts before
+// (so that every group keeps the caller's order), group g0 starting at `at`; first[g] is where
+// group g starts. Returns where group g1 starts.
+std::int64_t cursors_of_groups(std::int32_t* counts, std::int64_t groups, int parts,
+                               std::int64_t g0, std::int64_t g1, std::int64_t at,
+                               std::int64_t* first) {
+  for (std::int64_t g = g0; g < g1; ++g) {
     first[g] = at;
     for (int p = 0; p < parts; ++p) {
       std::int32_t& v = counts[static_cast<std::size_t>(p) * groups + g];
@@ -118,7 +119,13 @@ void cursors_from_counts(std::int32_t* counts, std::int64_t groups, int parts,
       at += here;
     }
   }
-  first[groups] = at;
+  return at;
+}
+
+// The same for all groups, from 0; first[groups] is the total.
+void cursors_from_counts(std::int32_t* counts, std::int64_t groups, int parts,
+                         std::int64_t* first) {
+  first[groups] = cursors_of_groups(counts, groups, parts, 0, groups, 0, first);
 }
 
 // cursors_from_counts over all cells by a team of `team` threads, called by each of them
@@ -138,15 +145,7 @@ void cursors_in_parallel(std::int32_t* counts, std::int64_t cells, int team, int
 #pragma omp barrier
   std::int64_t at = 0;
   for (int q = 0; q < part; ++q) at += range_sums[q];
-  for (std::int64_t c = c0; c < c1; ++c) {
-    first[c] = at;
-    for (int p = 0; p < team; ++p) {
-      std::int32_t& v = counts[static_cast<std::size_t>(p) * cells + c];
-      const std::int32_t here = v;
-      v = static_cast<std::int32_t>(at);
-      at += here;
-    }
-  }
+  at = cursors_of_groups(counts, cells, team, c0, c1, at, first);
   if (part == team - 1) first[cells] = at;
 #pragma omp barrier
 }

@@ -155,13 +155,13 @@ void weigh_blocks(const SearchInput& in, const Pipeline& p) {
   }
 }
 
-// The ranges of the team's threads, from the block weights and the paces learnt for this team
-// (one thread runs this).
-inline void split_ranges(Pipeline& p, int team, double count_cost) {
+// The ranges of the team's threads, from the block weights and, with `paced`, the paces learnt
+// for this team (one thread runs this).
+inline void split_ranges(Pipeline& p, int team, double count_cost, bool paced) {
   p.team = team;
   p.prefix[0] = 0;
   for (std::int64_t b = 0; b < p.blocks; ++b) p.prefix[b + 1] += p.prefix[b];
-  const double* pace = p.pace->team == team ? p.pace->pace.data() : nullptr;
+  const double* pace = paced && p.pace->team == team ? p.pace->pace.data() : nullptr;
   split_pipelined(p.prefix, p.blocks, team, count_cost, pace, p.bounds, p.mid_blocks);
   // The first particle of a block; block `blocks` starts at n.
   const auto first = [&p](std::int64_t b) {
@@ -261,9 +261,10 @@ inline void sum_counts(int* countiac, const Pipeline& p, bool everywhere) {
 
 // Pipelined over contiguous ranges of particles (see work_split.hpp): thread 0 fills the first
 // range right away; thread t counts the tail of range t-1, adds it to the output position that
-// thread t-1 publishes when it reaches that tail, and fills range t from there. The ranges, and
-// so the output, depend only on the thread count. Each thread adds its pairs to its own part of
-// countiac (thread 0 to countiac itself), summed at the end.
+// thread t-1 publishes when it reaches that tail, and fills range t from there. The ranges come
+// from the block weights and the paces learnt in the last calls (learn_pace); the output does
+// not depend on them, since each range's pairs follow the previous range's. Each thread adds its
+// pairs to its own part of countiac (thread 0 to countiac itself), summed at the end.
 template <class Walk, int Dim, KernelType Kind, bool kUniform, bool kKernel>
 std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const SearchOutput& out,
                               int* countiac, int threads, const std::int32_t* perm,
@@ -280,7 +281,7 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
     const int t = thread_index();
     weigh_blocks<Walk, Dim>(in, p);
 #pragma omp single
-    split_ranges(p, team_size(), count_cost);
+    split_ranges(p, team_size(), count_cost, true);
     const std::int64_t begin = p.begins[t], mid = p.mids[t], stop = p.begins[t + 1];
     // Thread t >= 1 counts the tail of range t-1 (from that thread's mid on) to learn where its
     // own pairs start.
@@ -312,8 +313,9 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
 
 // Each thread fills its own range into its own output (outs[t], from its start): there is no
 // offset to count and nothing to wait for, for outputs that are put in order afterwards
-// (canonical_rows.hpp). The ranges split the work evenly; they, and so the part each output
-// receives, depend only on the thread count. totals[t] = the pairs of range t (written up to
+// (canonical_rows.hpp). The ranges split the work evenly, without the learnt paces; they, and
+// so the part each output receives, depend only on the thread count (so that lists grown for
+// one call fit the next). totals[t] = the pairs of range t (written up to
 // outs[t].capacity). Returns the number of parts.
 template <class Walk, int Dim, KernelType Kind, bool kUniform, bool kKernel>
 int search_in_parts(const SearchInput& in, std::int64_t n, const SearchOutput* outs,
@@ -334,7 +336,7 @@ int search_in_parts(const SearchInput& in, std::int64_t n, const SearchOutput* o
     const int t = thread_index();
     weigh_blocks<Walk, Dim>(in, p);
 #pragma omp single
-    split_ranges(p, team_size(), 0.0);
+    split_ranges(p, team_size(), 0.0, false);
     const std::int64_t begin = p.begins[t], stop = p.begins[t + 1];
     int* counts = t == 0 ? countiac : p.priv + static_cast<std::size_t>(t - 1) * n;
     if (t > 0) std::fill(counts + begin, counts + n, 0);
