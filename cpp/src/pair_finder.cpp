@@ -350,7 +350,8 @@ struct PairFinder::Impl {
                                 int threads, const Bounds& bounds, PairList& out) {
     const std::int64_t n = p.n;
     const int parts = n >= kParallelGridMin ? threads : 1;
-    // find_dim came here because the numbering does not follow space.
+    // The numbering does not follow space (or the sort of find_canonical_in_cell_order moved
+    // particles): the two-pass sort.
     const SearchInput in = prepare_runs<Dim>(p, scale, uniform, parts, bounds, false);
     int* counts = zeroed_cell_counts(n);
     detail::SearchOptions options = search_options(kind, uniform, threads);

@@ -267,13 +267,7 @@ void sort_in_two_passes(const double* x, const double* h, std::int64_t n, const 
         std::memcpy(ids, records + static_cast<std::size_t>(r) * kWidth, sizeof ids);
         ++local[ids[1] - c0];
       }
-      std::int64_t at = r0;
-      for (std::int64_t c = 0; c < width; ++c) {
-        start[c0 + c] = at;
-        const std::int32_t here = local[c];
-        local[c] = static_cast<std::int32_t>(at);
-        at += here;
-      }
+      cursors_of_groups(local, width, 1, 0, width, r0, start + c0);
       for (std::int64_t r = r0; r < r1; ++r) {
         const double* e = records + static_cast<std::size_t>(r) * kWidth;
         std::memcpy(ids, e, sizeof ids);

@@ -68,9 +68,8 @@ bool index_order_is_local(const double* x, std::int64_t n, const Bounds& bounds,
  * Sorts the n particles x(Dim, n) (and h, unless null) into the cells of the planned grid `g`,
  * stably, in `parts` work parts: g.perm, g.sorted_cell, g.start, g.xs and g.hs. Where the
  * caller's numbering follows space (`local`: index_order_is_local) this is one counting sort by
- * cell;
- * otherwise two, by buckets of cells and then by cell within each, so that neither reads or
- * writes at random in arrays larger than the caches. The result is the same either way.
+ * cell; otherwise two, by buckets of cells and then by cell within each, so that neither reads
+ * or writes at random in arrays larger than the caches. The result is the same either way.
  * g.in_place tells whether the one-pass sort left every particle where it was (then perm is the
  * identity); after the two-pass sort it is false.
  *

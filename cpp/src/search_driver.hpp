@@ -8,7 +8,8 @@
 // A Walk provides weight<Dim>(in, i) (the candidates of particle i, for the split),
 // count_body<I, Dim, kUniform>(in, i0, i1) (the pairs of a range, nothing written),
 // scan_body<I, Dim, kUniform>(in, i0, i1, sink) (the pairs of a range, to a WriteSink), both for
-// the instruction set I, and kRuns (the WriteSink's; a Walk with kRuns searches in any order).
+// the instruction set I, and kRuns (the WriteSink's; a Walk with kRuns searches in any order,
+// unless options.caller_order says its cell order is the caller's).
 #ifndef BGRID_SRC_SEARCH_DRIVER_HPP
 #define BGRID_SRC_SEARCH_DRIVER_HPP
 
