@@ -18,6 +18,11 @@ struct OuterListWalk {
   static std::int64_t count_body(const SearchInput& in, std::int64_t i0, std::int64_t i1) {
     return detail::count_body<I, Dim, kUniform>(in, i0, i1);
   }
+  template <int Dim, bool kUniform>
+  static std::int64_t count_in_order(Isa isa, const SearchInput& in, std::int64_t i0,
+                                     std::int64_t i1) {
+    return driver::count_pairs<OuterListWalk, Dim, kUniform>(isa, in, i0, i1);
+  }
   template <Isa I, int Dim, bool kUniform, class Sink>
   static void scan_body(const SearchInput& in, std::int64_t i0, std::int64_t i1, Sink& sink) {
     detail::scan_body<I, Dim, kUniform>(in, i0, i1, sink);

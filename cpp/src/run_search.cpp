@@ -21,6 +21,18 @@ struct RunWalk {
   static std::int64_t count_body(const SearchInput& in, std::int64_t i0, std::int64_t i1) {
     return run_count_body<I, Dim, kUniform>(in, i0, i1);
   }
+  // The count of the pipelined search, which runs on a run grid only in the caller's order:
+  // in 1-D the particles lie in increasing x then, and one h is counted in one sweep.
+  template <int Dim, bool kUniform>
+  static std::int64_t count_in_order(Isa isa, const SearchInput& in, std::int64_t i0,
+                                     std::int64_t i1) {
+    if constexpr (Dim == 1 && kUniform) {
+      (void)isa;
+      return count_sorted_1d(in, i0, i1);
+    } else {
+      return driver::count_pairs<RunWalk, Dim, kUniform>(isa, in, i0, i1);
+    }
+  }
   template <Isa I, int Dim, bool kUniform, class Sink>
   static void scan_body(const SearchInput& in, std::int64_t i0, std::int64_t i1, Sink& sink) {
     run_scan_body<I, Dim, kUniform>(in, i0, i1, sink);

@@ -298,6 +298,31 @@ inline std::int64_t run_count_body(const SearchInput& in, std::int64_t i0, std::
   return total;
 }
 
+/// The number of pairs of particles [i0, i1) of a 1-D run grid whose particles lie in
+/// increasing x, with one h (the canonical order's sorted path: its numbering is the caller's).
+/// The test's squared distance from a then grows with the candidate's number (rounding is
+/// monotone), so a's partners are the particles after it up to the first that fails, within its
+/// half stencil; and every partner of a is a partner of a + 1 too, if after it, since a + 1 is no
+/// farther from it. So one cursor runs once over the particles, a few operations each, where
+/// run_count_body tests every candidate of every particle; the count is the same.
+inline std::int64_t count_sorted_1d(const SearchInput& in, std::int64_t i0, std::int64_t i1) {
+  const double* x = in.axis[0];
+  const double threshold = in.filter.threshold;
+  std::int64_t total = 0, p = i0 + 1;
+  for (std::int64_t a = i0; a < i1; ++a) {
+    const std::int64_t limit = in.start[in.run_cell[a] + 2];
+    const double xa = x[a];
+    p = std::max(p, a + 1);
+    while (p < limit) {
+      const double d = xa - x[p];
+      if (!(d * d < threshold)) break;
+      ++p;
+    }
+    total += p - (a + 1);
+  }
+  return total;
+}
+
 }  // namespace bgrid::detail
 
 #endif  // BGRID_SRC_RUN_SEARCH_HPP

@@ -8,8 +8,10 @@
 // A Walk provides weight<Dim>(in, i) (the candidates of particle i, for the split),
 // count_body<I, Dim, kUniform>(in, i0, i1) (the pairs of a range, nothing written),
 // scan_body<I, Dim, kUniform>(in, i0, i1, sink) (the pairs of a range, to a WriteSink), both for
-// the instruction set I, and kRuns (the WriteSink's; a Walk with kRuns searches in any order,
-// unless options.caller_order says its cell order is the caller's).
+// the instruction set I, count_in_order<Dim, kUniform>(isa, in, i0, i1) (the pipeline's count:
+// count_body's, through count_pairs, or one that the canonical order's input allows), and kRuns
+// (the WriteSink's; a Walk with kRuns searches in any order, unless options.caller_order says
+// its cell order is the caller's).
 #ifndef BGRID_SRC_SEARCH_DRIVER_HPP
 #define BGRID_SRC_SEARCH_DRIVER_HPP
 
@@ -289,7 +291,8 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
     const Clock::time_point counting = Clock::now();
     std::int64_t offset = 0;
     if (t > 0) {
-      const std::int64_t tail = count_pairs<Walk, Dim, kUniform>(isa, in, p.mids[t - 1], begin);
+      const std::int64_t tail =
+          Walk::template count_in_order<Dim, kUniform>(isa, in, p.mids[t - 1], begin);
       p.pace->count_time[t] = seconds_between(counting, Clock::now());
       offset = wait_for_offset(p, t, tail);
     }
