@@ -40,7 +40,8 @@ inline int cell_of(double v, double lo, double inv, double last) {
 struct Bounds {
   std::array<double, 3> lo{0.0, 0.0, 0.0};
   std::array<double, 3> hi{0.0, 0.0, 0.0};
-  double max_abs = 0.0;  ///< the largest |coordinate| over all axes
+  double max_abs = 0.0;     ///< the largest |coordinate| over all axes
+  bool increasing = false;  ///< 1-D: x[j - 1] <= x[j] for every j (the scan finds it)
 };
 
 /**

@@ -23,10 +23,13 @@ inline void finite_lanes(const VecD& v, VecM& finite) {
 }
 
 /// Bounds of x(Dim, j) for j in [j0, j1): lo and hi per axis. Returns false if any of the
-/// coordinates is NaN or infinite (the bounds are then meaningless).
+/// coordinates is NaN or infinite (the bounds are then meaningless). In 1-D, `increasing` tells
+/// whether x[j - 1] <= x[j] for every j in [max(j0, 1), j1) (elsewhere it is false): whether
+/// the particles are numbered in increasing x, which the canonical order's fastest 1-D path
+/// needs (pair_finder.cpp), found in the same pass.
 template <int Dim>
 inline bool scan_coordinate_bounds(const double* x, std::int64_t j0, std::int64_t j1, double* lo,
-                                   double* hi) {
+                                   double* hi, bool& increasing) {
   // The first finite value of each axis seeds its bounds (any will do if some are not finite).
   for (int d = 0; d < Dim; ++d) {
     lo[d] = hi[d] = 0.0;
@@ -44,6 +47,7 @@ inline bool scan_coordinate_bounds(const double* x, std::int64_t j0, std::int64_
     for (int l = 0; l < kLanes; ++l) vlo[k][l] = vhi[k][l] = lo[(k * kLanes + l) % Dim];
   }
   VecM finite = VecM{} == 0;  // all lanes true
+  VecM rising = VecM{} == 0;
   const double* p = x + j0 * Dim;
   const double* end = x + j1 * Dim;
   for (; p + Dim * kLanes <= end; p += Dim * kLanes) {
@@ -56,10 +60,29 @@ inline bool scan_coordinate_bounds(const double* x, std::int64_t j0, std::int64_
       v = ok ? v : vlo[k];
       vlo[k] = v < vlo[k] ? v : vlo[k];
       vhi[k] = v > vhi[k] ? v : vhi[k];
+      if constexpr (Dim == 1) {
+        // Each value against the one before it (x[j0 - 1] too: it is the caller's); the values
+        // that are not finite are replaced, as above, so that no NaN reaches a comparison.
+        VecD before;
+        if (p > x) {
+          std::memcpy(&before, p - 1, sizeof before);
+          VecM fine;
+          finite_lanes(before, fine);
+          before = fine ? before : v;
+        } else {
+          before[0] = v[0];
+          for (int l = 1; l < kLanes; ++l) before[l] = v[l - 1];
+        }
+        rising &= before <= v;
+      }
     }
   }
   bool ok = true;
-  for (int l = 0; l < kLanes; ++l) ok = ok && finite[l] != 0;
+  increasing = Dim == 1;
+  for (int l = 0; l < kLanes; ++l) {
+    ok = ok && finite[l] != 0;
+    increasing = increasing && rising[l] != 0;
+  }
   for (int k = 0; k < Dim; ++k) {
     for (int l = 0; l < kLanes; ++l) {
       const int d = (k * kLanes + l) % Dim;
@@ -76,6 +99,9 @@ inline bool scan_coordinate_bounds(const double* x, std::int64_t j0, std::int64_
     }
     lo[d] = v < lo[d] ? v : lo[d];
     hi[d] = v > hi[d] ? v : hi[d];
+    if constexpr (Dim == 1) {
+      if (e > 0 && std::isfinite(x[e - 1])) increasing = increasing && x[e - 1] <= v;
+    }
   }
   return ok;
 }
@@ -120,8 +146,8 @@ inline void scan_smoothing_lengths(const double* h, std::int64_t j0, std::int64_
 // AVX to stay in registers.
 template <int Dim>
 BGRID_FLATTEN bool coordinate_bounds_generic(const double* x, std::int64_t j0, std::int64_t j1,
-                                             double* lo, double* hi) {
-  return scan_coordinate_bounds<Dim>(x, j0, j1, lo, hi);
+                                             double* lo, double* hi, bool& increasing) {
+  return scan_coordinate_bounds<Dim>(x, j0, j1, lo, hi, increasing);
 }
 BGRID_FLATTEN inline void smoothing_lengths_generic(const double* h, std::int64_t j0,
                                                     std::int64_t j1, double h0, double& hmax,
@@ -131,9 +157,9 @@ BGRID_FLATTEN inline void smoothing_lengths_generic(const double* h, std::int64_
 #if BGRID_X86_SIMD
 template <int Dim>
 BGRID_FLATTEN BGRID_TARGET_AVX2 bool coordinate_bounds_avx2(const double* x, std::int64_t j0,
-                                                            std::int64_t j1, double* lo,
-                                                            double* hi) {
-  return scan_coordinate_bounds<Dim>(x, j0, j1, lo, hi);
+                                                            std::int64_t j1, double* lo, double* hi,
+                                                            bool& increasing) {
+  return scan_coordinate_bounds<Dim>(x, j0, j1, lo, hi, increasing);
 }
 BGRID_FLATTEN BGRID_TARGET_AVX2 inline void smoothing_lengths_avx2(const double* h, std::int64_t j0,
                                                                    std::int64_t j1, double h0,
@@ -146,12 +172,12 @@ BGRID_FLATTEN BGRID_TARGET_AVX2 inline void smoothing_lengths_avx2(const double*
 /// scan_coordinate_bounds with the instruction set `isa`.
 template <int Dim>
 bool coordinate_bounds(Isa isa, const double* x, std::int64_t j0, std::int64_t j1, double* lo,
-                       double* hi) {
+                       double* hi, bool& increasing) {
 #if BGRID_X86_SIMD
-  if (isa != Isa::kGeneric) return coordinate_bounds_avx2<Dim>(x, j0, j1, lo, hi);
+  if (isa != Isa::kGeneric) return coordinate_bounds_avx2<Dim>(x, j0, j1, lo, hi, increasing);
 #endif
   (void)isa;
-  return coordinate_bounds_generic<Dim>(x, j0, j1, lo, hi);
+  return coordinate_bounds_generic<Dim>(x, j0, j1, lo, hi, increasing);
 }
 
 /// scan_smoothing_lengths with the instruction set `isa`.

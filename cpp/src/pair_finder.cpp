@@ -116,7 +116,8 @@ struct PairFinder::Impl {
     const std::int64_t n = X.cols();
     const int parts = n >= kParallelGridMin ? threads : 1;
     double* part_bounds = scan_results.ensure(static_cast<std::size_t>(parts) * 2 * Dim);
-    bool* part_ok = scan_flags.ensure(static_cast<std::size_t>(parts));
+    bool* part_ok = scan_flags.ensure(static_cast<std::size_t>(2 * parts));
+    bool* part_increasing = part_ok + parts;
 #pragma omp parallel num_threads(parts)
     for (int part = detail::thread_index(); part < parts; part += detail::team_size()) {
       std::int64_t j0, j1;
@@ -125,9 +126,10 @@ struct PairFinder::Impl {
       if (j1 <= j0) {
         lo = hi = X.col(0).array();
         part_ok[part] = true;
+        part_increasing[part] = Dim == 1;
       } else {
         part_ok[part] = detail::coordinate_bounds<Dim>(detail::active_isa(), X.data(), j0, j1,
-                                                       lo.data(), hi.data());
+                                                       lo.data(), hi.data(), part_increasing[part]);
       }
     }
     // Finiteness first: a NaN must not reach a comparison (it would raise "invalid").
@@ -149,6 +151,7 @@ struct PairFinder::Impl {
       b.hi[d] = hi[d];
     }
     b.max_abs = std::max(lo.abs().maxCoeff(), hi.abs().maxCoeff());
+    b.increasing = std::all_of(part_increasing, part_increasing + parts, [](bool v) { return v; });
     return Status::kOk;
   }
 
@@ -440,7 +443,7 @@ struct PairFinder::Impl {
     if (automatic && detail::plan_run_grid(Dim, bounds, reach, detail::max_cells(n), runs)) {
       if (order == Order::kAny)
         return find_any_on_runs<Dim>(p, kind, scale, uniform, threads, bounds, out);
-      if (Dim == 1 && std::is_sorted(p.x, p.x + n))
+      if (Dim == 1 && bounds.increasing)
         return find_canonical_in_cell_order<Dim>(p, kind, scale, uniform, threads, bounds, out);
       if (!detail::index_order_is_local<Dim>(p.x, n, bounds, runs))
         return find_canonical_on_runs<Dim>(p, kind, scale, uniform, threads, bounds, out);
