@@ -237,7 +237,6 @@ struct PairFinder::Impl {
       total = detail::search_pairs<Dim>(in, n, cell, counts, options, search_scratch);
       if (total <= cell_capacity) break;
       cell_capacity = total + total / 8;
-      std::fill(counts, counts + n, 0);
     }
     detail::CellOrderPairs cell;
     cell.rows = cell_rows.data();
@@ -334,10 +333,10 @@ struct PairFinder::Impl {
     const SearchInput in = prepare_runs<Dim>(p, scale, uniform, parts, bounds, true);
     if (!runs.in_place)
       return find_canonical_on_runs<Dim>(p, kind, scale, uniform, threads, bounds, out);
-    std::fill(out.countiac, out.countiac + n, 0);
     const SearchOutput so = search_output(out);
     detail::SearchOptions options = search_options(kind, uniform, threads);
     options.caller_order = true;
+    options.zero_counts = true;
     const std::int64_t total =
         detail::search_runs<Dim>(in, n, so, out.countiac, options, search_scratch);
     return finish(total, out);
@@ -457,7 +456,6 @@ struct PairFinder::Impl {
     // Every path writes all of countiac: a search in the caller's order counts into it, one in
     // cell order (and the run grid's) counts by cell order and scatters the counts.
     int* counts = out.countiac;
-    if (!grid.cell_ordered) std::fill(counts, counts + n, 0);
     if (grid.cell_ordered) {
       double* cx = cell_x.ensure(static_cast<std::size_t>(n) * Dim);
       double* ch = uniform ? nullptr : cell_h.ensure(n);
@@ -466,7 +464,6 @@ struct PairFinder::Impl {
       xs = cx;
       if (!uniform) hs = ch;
       counts = cell_counts.ensure(n);
-      std::fill(counts, counts + n, 0);
     }
     SearchInput in;
     in.filter.x = xs;
@@ -482,6 +479,7 @@ struct PairFinder::Impl {
     const SearchOutput so = search_output(out);
     detail::SearchOptions options = search_options(kind, uniform, threads);
     options.perm = grid.cell_ordered ? grid.perm.data() : nullptr;
+    options.zero_counts = true;  // the search clears counts
     std::int64_t total;
     if (grid.cell_ordered && order == Order::kCanonical) {
       total = canonical_from_cells<Dim>(in, n, so, counts, options, parts);

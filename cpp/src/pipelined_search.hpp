@@ -62,13 +62,17 @@ struct SearchOptions {
   // partners come after it and in increasing index, so the run search in cell order gives the
   // canonical order, and it runs as the search in the caller's order does (pipelined).
   bool caller_order = false;
+  // countiac need not be zero on entry: the search zeroes it first (the pipelined search in
+  // parallel, so that no thread waits while one clears an array of n counts).
+  bool zero_counts = false;
 };
 
 /**
  * Finds the pairs of particles [0, n) on the grid of `in`, in canonical order, and writes them
  * from the start of `out`, never past its capacity; adds each particle's pairs to countiac (n
- * entries, zero on entry). The pairs, their order and every written value are the same for
- * every thread count. Returns the number of pairs, also when it exceeds the capacity.
+ * entries, zero on entry unless options.zero_counts). The pairs, their order and every written
+ * value are the same for every thread count. Returns the number of pairs, also when it exceeds the
+ * capacity.
  *
  * With options.perm (a cell-ordered grid) countiac is counted by the grid's numbers; the pairs
  * are in canonical order with in.rank, otherwise in cell order (then the order depends on the

@@ -271,7 +271,7 @@ inline void sum_counts(int* countiac, const Pipeline& p, bool everywhere) {
 template <class Walk, int Dim, KernelType Kind, bool kUniform, bool kKernel>
 std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const SearchOutput& out,
                               int* countiac, int threads, const std::int32_t* perm,
-                              std::int32_t* rows, SearchScratch& scratch) {
+                              std::int32_t* rows, bool zero_counts, SearchScratch& scratch) {
   using Writer = WriteSink<Dim, Kind, kUniform, kKernel, Walk::kRuns>;
   using Clock = std::chrono::steady_clock;
   const Isa isa = active_isa();
@@ -282,6 +282,15 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
 #pragma omp parallel num_threads(threads)
   {
     const int t = thread_index();
+    if (zero_counts) {
+      // Each thread clears a part; weigh_blocks ends with a barrier.
+#pragma omp for schedule(static) nowait
+      for (int part = 0; part < team_size(); ++part) {
+        std::int64_t i0, i1;
+        split_range(n, team_size(), part, i0, i1);
+        std::fill(countiac + i0, countiac + i1, 0);
+      }
+    }
     weigh_blocks<Walk, Dim>(in, p);
 #pragma omp single
     split_ranges(p, team_size(), count_cost, true);
@@ -489,10 +498,14 @@ std::int64_t search(const SearchInput& in, std::int64_t n, const SearchOutput& o
                     const SearchOptions& o, SearchScratch& scratch) {
   const int threads = o.threads;
   const bool stream = n >= kStreamingStoresMin;
+  const bool parallel = threads > 1 && n >= kParallelSearchMin;
+  // The pipelined search clears countiac itself, in parallel; every other path here first.
+  const bool pipelined = parallel && (!Walk::kRuns || o.caller_order);
+  if (o.zero_counts && !pipelined) std::fill(countiac, countiac + n, 0);
   if constexpr (Walk::kRuns) {
     // Any order on a run grid: in slots on several threads (nothing is counted ahead).
     if (!o.caller_order) {
-      if (threads > 1 && n >= kParallelSearchMin)
+      if (parallel)
         return slotted_search<Walk, Dim, Kind, kUniform, kKernel>(in, n, out, countiac, threads,
                                                                   scratch);
       SlotSink<Dim, Kind, kUniform, kKernel> sink(in, out, countiac, 0, stream);
@@ -502,9 +515,9 @@ std::int64_t search(const SearchInput& in, std::int64_t n, const SearchOutput& o
     }
   }
   // The canonical order: in the caller's order, pipelined on several threads.
-  if (threads > 1 && n >= kParallelSearchMin)
-    return pipelined_search<Walk, Dim, Kind, kUniform, kKernel>(in, n, out, countiac, threads,
-                                                                o.perm, o.rows, scratch);
+  if (pipelined)
+    return pipelined_search<Walk, Dim, Kind, kUniform, kKernel>(
+        in, n, out, countiac, threads, o.perm, o.rows, o.zero_counts, scratch);
   WriteSink<Dim, Kind, kUniform, kKernel, Walk::kRuns> sink(in, out, countiac, 0, stream, o.perm);
   sink.rows = o.rows;
   scan_particles<Walk, Dim, kUniform>(active_isa(), in, 0, n, sink);
