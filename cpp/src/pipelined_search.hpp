@@ -20,9 +20,11 @@ namespace bgrid::detail {
 /// one (work_split.hpp): how fast each thread of the team was, and what counting cost against
 /// filling. The split decides only which thread finds which pairs, never the output.
 struct SearchPace {
-  int team = 0;               // the team the paces were measured with (0: none yet)
-  std::vector<double> pace;   // per thread: its time per unit of work, relative to the team's
-  double count_cost[3] = {};  // per dimension: counting's time relative to filling (0: none yet)
+  int team = 0;              // the team the paces were measured with (0: none yet)
+  std::vector<double> pace;  // per thread: its time per unit of work, relative to the team's
+  // per walk (the outer lists, the run grid) and dimension: counting's time relative to filling
+  // (0: none yet)
+  double count_cost[2][3] = {};
   // The last call's measurements, per thread: the time it took to count the tail it counted,
   // and to fill its own range.
   std::vector<double> count_time, fill_time;

@@ -88,15 +88,17 @@ constexpr std::int64_t kParallelSearchMin = kParallelMin;
 
 // The parallel search splits the particles into blocks, weighs them by their candidates (from
 // every kWeightSample-th particle, plus kParticleWork per particle) and gives each thread a
-// contiguous range of blocks (work_split.hpp). kCountCost[dim-1] is the time of counting a range
-// relative to filling it, as the pipelined search measured it on the benchmark's 10^6-particle
-// lattices (the counting filter stores nothing and evaluates no kernel); it serves the first
-// call, after which each call's own measurement refines it (learn_pace).
+// contiguous range of blocks (work_split.hpp). kCountCost[walk][dim-1] is the time of counting a
+// range relative to filling it, as the pipelined search measured it on the benchmark's
+// 10^6-particle lattices, for the outer lists (walk 0: the counting filter stores nothing and
+// evaluates no kernel) and the run grid (walk 1: pipelined only in 1-D, where the count is the
+// sweep of count_sorted_1d, 0.047 to 0.050 of the fill); it serves the first call, after which
+// each call's own measurement refines it (learn_pace).
 constexpr std::int64_t kMinBlock = 1024;
 constexpr int kBlocksPerThread = 64;
 constexpr std::int64_t kWeightSample = 8;
 constexpr std::int64_t kParticleWork = 8;
-constexpr double kCountCost[3] = {0.22, 0.3, 0.3};
+constexpr double kCountCost[2][3] = {{0.22, 0.3, 0.3}, {0.05, 0.3, 0.3}};
 
 // The state a pipelined search shares among its threads.
 struct Pipeline {
@@ -197,11 +199,12 @@ inline double seconds_between(std::chrono::steady_clock::time_point a,
 
 // Learns from the last call's times (pace.count_time, pace.fill_time): each thread's time per
 // unit of work filling, relative to the team's mean, becomes its pace; the time per unit of work
-// counting, relative to filling on the same thread, the counting cost of dimension `dim`. Half
+// counting, relative to filling on the same thread, the counting cost of `walk` (0: the outer
+// lists, 1: the run grid) in dimension `dim`. Half
 // of the old values stays, so that one disturbed call moves the next split half way; the cost
 // stays within a factor 2 of `default_cost` (measured on lattices) and the paces within 4 of
 // each other's mean. A thread that had no work, or no measurable time, leaves all as it was.
-inline void learn_pace(const Pipeline& p, int dim, double default_cost) {
+inline void learn_pace(const Pipeline& p, int walk, int dim, double default_cost) {
   SearchPace& s = *p.pace;
   const int team = p.team;
   if (team < 2) return;
@@ -235,7 +238,7 @@ inline void learn_pace(const Pipeline& p, int dim, double default_cost) {
   }
   if (measured == 0) return;
   cost /= measured;
-  double& learnt = s.count_cost[dim - 1];
+  double& learnt = s.count_cost[walk][dim - 1];
   learnt = std::clamp(learnt > 0.0 ? 0.5 * (learnt + cost) : cost, 0.5 * default_cost,
                       2.0 * default_cost);
 }
@@ -277,8 +280,9 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
   const Isa isa = active_isa();
   const bool stream = n >= kStreamingStoresMin;
   Pipeline p = prepare(n, threads, scratch);
-  const double learnt_cost = p.pace->count_cost[Dim - 1];
-  const double count_cost = learnt_cost > 0.0 ? learnt_cost : kCountCost[Dim - 1];
+  constexpr int kWalk = Walk::kRuns ? 1 : 0;
+  const double learnt_cost = p.pace->count_cost[kWalk][Dim - 1];
+  const double count_cost = learnt_cost > 0.0 ? learnt_cost : kCountCost[kWalk][Dim - 1];
 #pragma omp parallel num_threads(threads)
   {
     const int t = thread_index();
@@ -320,7 +324,7 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
 #pragma omp barrier
     sum_counts(countiac, p, perm != nullptr);
   }
-  learn_pace(p, Dim, kCountCost[Dim - 1]);
+  learn_pace(p, kWalk, Dim, kCountCost[kWalk][Dim - 1]);
   return p.filled[p.team - 1];
 }
 
