@@ -200,10 +200,10 @@ inline double seconds_between(std::chrono::steady_clock::time_point a,
 // Learns from the last call's times (pace.count_time, pace.fill_time): each thread's time per
 // unit of work filling, relative to the team's mean, becomes its pace; the time per unit of work
 // counting, relative to filling on the same thread, the counting cost of `walk` (0: the outer
-// lists, 1: the run grid) in dimension `dim`. Half
-// of the old values stays, so that one disturbed call moves the next split half way; the cost
-// stays within a factor 2 of `default_cost` (measured on lattices) and the paces within 4 of
-// each other's mean. A thread that had no work, or no measurable time, leaves all as it was.
+// lists, 1: the run grid) in dimension `dim`. Half of the old values stays, so that one
+// disturbed call moves the next split half way; the cost stays within a factor 2 of
+// `default_cost` (measured on lattices) and the paces within 4 of each other's mean. A thread
+// that had no work, or no measurable time, leaves all as it was.
 inline void learn_pace(const Pipeline& p, int walk, int dim, double default_cost) {
   SearchPace& s = *p.pace;
   const int team = p.team;
