@@ -48,6 +48,10 @@ inline bool scan_coordinate_bounds(const double* x, std::int64_t j0, std::int64_
   }
   VecM finite = VecM{} == 0;  // all lanes true
   VecM rising = VecM{} == 0;
+  // 1-D: the value before the next one, x[j0 - 1] first (it is the caller's), a finite stand-in
+  // where it is not finite, so that no NaN reaches a comparison (the scan fails then anyway).
+  [[maybe_unused]] double last = Dim == 1 && j0 > 0 ? x[j0 - 1] : lo[0];
+  if (!std::isfinite(last)) last = lo[0];
   const double* p = x + j0 * Dim;
   const double* end = x + j1 * Dim;
   for (; p + Dim * kLanes <= end; p += Dim * kLanes) {
@@ -61,19 +65,12 @@ inline bool scan_coordinate_bounds(const double* x, std::int64_t j0, std::int64_
       vlo[k] = v < vlo[k] ? v : vlo[k];
       vhi[k] = v > vhi[k] ? v : vhi[k];
       if constexpr (Dim == 1) {
-        // Each value against the one before it (x[j0 - 1] too: it is the caller's); the values
-        // that are not finite are replaced, as above, so that no NaN reaches a comparison.
+        // Each value against the one before it, from the values already made finite above.
         VecD before;
-        if (p > x) {
-          std::memcpy(&before, p - 1, sizeof before);
-          VecM fine;
-          finite_lanes(before, fine);
-          before = fine ? before : v;
-        } else {
-          before[0] = v[0];
-          for (int l = 1; l < kLanes; ++l) before[l] = v[l - 1];
-        }
+        before[0] = last;
+        for (int l = 1; l < kLanes; ++l) before[l] = v[l - 1];
         rising &= before <= v;
+        last = v[kLanes - 1];
       }
     }
   }
@@ -100,7 +97,8 @@ inline bool scan_coordinate_bounds(const double* x, std::int64_t j0, std::int64_
     lo[d] = v < lo[d] ? v : lo[d];
     hi[d] = v > hi[d] ? v : hi[d];
     if constexpr (Dim == 1) {
-      if (e > 0 && std::isfinite(x[e - 1])) increasing = increasing && x[e - 1] <= v;
+      increasing = increasing && last <= v;
+      last = v;
     }
   }
   return ok;
