@@ -380,13 +380,10 @@ struct PairFinder::Impl {
         fits = fits && found[u] <= outputs[u].capacity;
       }
       if (fits || total > out.capacity) break;
-      // The parts follow the threads' paces, which the next search refines: every part gets
-      // room for an eighth of all pairs beyond what it found, so that a shift of the split does
-      // not make the search run again.
       for (int u = 0; u < nparts; ++u) {
         detail::RowScratch::Part& part = rs.parts[u];
-        part.capacity =
-            std::max(part.capacity, std::min<std::int64_t>(found[u] + total / 8, out.capacity));
+        if (found[u] > outputs[u].capacity)
+          part.capacity = std::min<std::int64_t>(found[u] + found[u] / 8, out.capacity);
       }
       std::fill(counts, counts + n, 0);
     }

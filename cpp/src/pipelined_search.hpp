@@ -104,9 +104,7 @@ std::int64_t search_runs(const SearchInput& in, std::int64_t n, const SearchOutp
  * range of particles into its own output: part t of the pairs goes to outs[t] (outs holds
  * options.threads outputs), from its start, never past its capacity, and totals[t] receives its
  * count. Returns the number of parts (at most options.threads); together they hold each pair
- * once. Which part holds a pair depends on the thread count and on the threads' paces learnt in
- * the last calls (a slower thread gets a smaller range), never the set of pairs; countiac as in
- * search_runs.
+ * once, and the parts depend only on the thread count. countiac as in search_runs.
  *
  * May throw std::bad_alloc (the scratch space grows).
  */

@@ -330,17 +330,14 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
 
 // Each thread fills its own range into its own output (outs[t], from its start): there is no
 // offset to count and nothing to wait for, for outputs that are put in order afterwards
-// (canonical_rows.hpp). The ranges split the work by the paces learnt in the last calls, as the
-// pipelined search's do, and this search's own times refine them (learn_pace), so that a thread
-// on a slower core gets a smaller range here and so fewer pairs to place later; the part each
-// output receives moves with the paces, and a part that outgrows its list is searched again by
-// the caller. totals[t] = the pairs of range t (written up to outs[t].capacity). Returns the
-// number of parts.
+// (canonical_rows.hpp). The ranges split the work evenly, without the learnt paces; they, and
+// so the part each output receives, depend only on the thread count (so that lists grown for
+// one call fit the next). totals[t] = the pairs of range t (written up to
+// outs[t].capacity). Returns the number of parts.
 template <class Walk, int Dim, KernelType Kind, bool kUniform, bool kKernel>
 int search_in_parts(const SearchInput& in, std::int64_t n, const SearchOutput* outs,
                     std::int64_t* totals, int* countiac, int threads, SearchScratch& scratch) {
   using Writer = WriteSink<Dim, Kind, kUniform, kKernel, Walk::kRuns>;
-  using Clock = std::chrono::steady_clock;
   const Isa isa = active_isa();
   const bool stream = n >= kStreamingStoresMin;
   if (threads <= 1 || n < kParallelSearchMin) {
@@ -356,22 +353,17 @@ int search_in_parts(const SearchInput& in, std::int64_t n, const SearchOutput* o
     const int t = thread_index();
     weigh_blocks<Walk, Dim>(in, p);
 #pragma omp single
-    split_ranges(p, team_size(), 0.0, true);
+    split_ranges(p, team_size(), 0.0, false);
     const std::int64_t begin = p.begins[t], stop = p.begins[t + 1];
     int* counts = t == 0 ? countiac : p.priv + static_cast<std::size_t>(t - 1) * n;
     if (t > 0) std::fill(counts + begin, counts + n, 0);
-    const Clock::time_point filling = Clock::now();
     Writer sink(in, outs[t], counts, 0, stream);
     scan_particles<Walk, Dim, kUniform>(isa, in, begin, stop, sink);
     sink.finish();
-    p.pace->fill_time[t] = seconds_between(filling, Clock::now());
-    p.pace->count_time[t] = 0.0;  // nothing counted: learn_pace keeps the counting costs
     totals[t] = sink.k;
 #pragma omp barrier
     sum_counts(countiac, p, false);
   }
-  constexpr int kWalk = Walk::kRuns ? 1 : 0;
-  learn_pace(p, kWalk, Dim, kCountCost[kWalk][Dim - 1]);
   return p.team;
 }
 

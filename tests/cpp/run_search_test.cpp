@@ -2,8 +2,7 @@
 // canonical order's sorted 1-D path counts with (count_sorted_1d) and the candidate test it
 // replaces there (run_count_body), over whole sets and over ranges of them, on particles in
 // increasing x with pairs at exactly the cutoff, coincident particles, gaps wider than a cell
-// and a large offset. And the search in parts (search_runs_in_parts) against the brute force,
-// with its ranges split by the threads' paces.
+// and a large offset.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,12 +10,10 @@
 #include <cstdint>
 #include <random>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "exact_radius.hpp"
 #include "grid_layout.hpp"
-#include "pipelined_search.hpp"
 #include "run_grid.hpp"
 #include "run_search.hpp"
 
@@ -61,18 +58,22 @@ std::int64_t brute_force(const std::vector<double>& x, double threshold, std::in
   return total;
 }
 
-// The run grid of `s` for the cubic spline's support 2h, and the search's input on it.
-void prepare(const Line& s, RunGrid& g, SearchInput& in) {
+// Both counts of `s` with the cubic spline's support 2h, against the brute force, over the
+// whole set and over ranges that start and end anywhere.
+void check(const Line& s, const std::string& what) {
+  SCOPED_TRACE(what);
   const auto n = static_cast<std::int64_t>(s.x.size());
   Bounds b;
   b.lo[0] = s.x.front();
   b.hi[0] = s.x.back();
   b.max_abs = std::max(std::fabs(b.lo[0]), std::fabs(b.hi[0]));
   const double radius = bgrid::detail::support_radius(2.0, s.h);
+  RunGrid g;
   ASSERT_TRUE(bgrid::detail::plan_run_grid(
       1, b, bgrid::detail::conservative_reach(radius, b.max_abs), std::int64_t{1} << 30, g));
   bgrid::detail::build_run_grid<1>(s.x.data(), nullptr, n, b, 1, true, g);
   ASSERT_TRUE(g.in_place) << "the sweep needs the particles where they are";
+  SearchInput in;
   in.axis[0] = g.xs.data();
   in.run_cell = g.sorted_cell.data();
   in.run_perm = g.perm.data();
@@ -82,17 +83,6 @@ void prepare(const Line& s, RunGrid& g, SearchInput& in) {
   in.filter.scale = 2.0;
   in.filter.threshold = bgrid::detail::sqrt_threshold(radius);
   in.h0 = s.h;
-}
-
-// Both counts of `s` with the cubic spline's support 2h, against the brute force, over the
-// whole set and over ranges that start and end anywhere.
-void check(const Line& s, const std::string& what) {
-  SCOPED_TRACE(what);
-  const auto n = static_cast<std::int64_t>(s.x.size());
-  RunGrid g;
-  SearchInput in;
-  prepare(s, g, in);
-  if (testing::Test::HasFatalFailure()) return;
   using bgrid::detail::count_sorted_1d;
   using bgrid::detail::Isa;
   const auto tested = [&in](std::int64_t i0, std::int64_t i1) {
@@ -130,72 +120,6 @@ TEST(RunSearch, SortedSweepCountsWhatTheTestAccepts) {
   }
   std::sort(clumps.x.begin(), clumps.x.end());
   check(clumps, "clumps with gaps");
-}
-
-// The search in parts on two threads, with thread 1 taken as three times slower than thread
-// 0 and then as fast: the slow thread's part holds fewer pairs, and either way the parts
-// together hold every pair of the brute force once, and countiac counts them.
-TEST(RunSearch, PartsFollowThePaces) {
-  const Line s = line(60000, 0.01, 0.3, 9, 0.0, 21);
-  const auto n = static_cast<std::int64_t>(s.x.size());
-  RunGrid g;
-  SearchInput in;
-  prepare(s, g, in);
-  if (HasFatalFailure()) return;
-  std::vector<std::pair<int, int>> want;
-  std::vector<int> want_counts(n, 0);
-  for (std::int64_t a = 0; a < n; ++a)
-    for (std::int64_t p = a + 1; p < n; ++p) {
-      const double d = s.x[a] - s.x[p];
-      if (!(d * d < in.filter.threshold)) break;  // increasing x: no later partner
-      want.emplace_back(static_cast<int>(a + 1), static_cast<int>(p + 1));
-      ++want_counts[a];
-      ++want_counts[p];
-    }
-  ASSERT_GT(want.size(), 100000u);
-  bgrid::detail::SearchOptions options;
-  options.uniform = true;
-  options.pairs_only = true;
-  options.threads = 2;
-  bgrid::detail::SearchScratch scratch;
-  std::vector<int> pi[2], pj[2];
-  bgrid::detail::SearchOutput outs[2];
-  for (int u = 0; u < 2; ++u) {
-    pi[u].resize(want.size());
-    pj[u].resize(want.size());
-    outs[u].capacity = static_cast<std::int64_t>(want.size());
-    outs[u].pair_i = pi[u].data();
-    outs[u].pair_j = pj[u].data();
-  }
-  for (const double slow : {3.0, 1.0}) {
-    SCOPED_TRACE("thread 1 " + std::to_string(slow) + " times as slow");
-    // The paces of a team of two, as an earlier call would have left them.
-    bgrid::detail::SearchPace& pace = scratch.pace;
-    pace.team = 2;
-    pace.pace = {2.0 / (1.0 + slow), 2.0 * slow / (1.0 + slow)};
-    pace.count_time.assign(2, 0.0);
-    pace.fill_time.assign(2, 0.0);
-    std::vector<int> counts(n, 0);
-    std::int64_t totals[2] = {0, 0};
-    const int parts = bgrid::detail::search_runs_in_parts<1>(in, n, outs, totals, counts.data(),
-                                                             options, scratch);
-    ASSERT_EQ(parts, 2) << "the test needs a team of two threads";
-    std::vector<std::pair<int, int>> got;
-    for (int u = 0; u < parts; ++u)
-      for (std::int64_t k = 0; k < totals[u]; ++k) got.emplace_back(pi[u][k], pj[u][k]);
-    std::sort(got.begin(), got.end());
-    EXPECT_TRUE(got == want) << "the parts do not hold each pair once";
-    EXPECT_TRUE(counts == want_counts) << "countiac differs";
-    const double share =
-        static_cast<double>(totals[1]) / static_cast<double>(totals[0] + totals[1]);
-    if (slow > 1.0) {
-      EXPECT_GT(share, 0.15) << "the slow thread got almost nothing";
-      EXPECT_LT(share, 0.35) << "the slow thread got more than its pace allows";
-    } else {
-      EXPECT_GT(share, 0.4);
-      EXPECT_LT(share, 0.6);
-    }
-  }
 }
 
 }  // namespace
