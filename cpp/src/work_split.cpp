@@ -23,7 +23,8 @@ double pace_of(const double* pace, int t) {
 // Greedy ranges for a time budget tau: each thread takes blocks until its time reaches tau.
 // Returns the last thread's finishing time beyond tau (<= 0 when tau is enough).
 double greedy(const std::int64_t* prefix, std::int64_t blocks, int threads, double count_cost,
-              const double* pace, double tau, std::int64_t* bounds, std::int64_t* mids) {
+              double replay_cost, const double* pace, double tau, std::int64_t* bounds,
+              std::int64_t* mids) {
   const auto work = [prefix](std::int64_t a, std::int64_t b) {
     return static_cast<double>(prefix[b] - prefix[a]);
   };
@@ -32,7 +33,19 @@ double greedy(const std::int64_t* prefix, std::int64_t blocks, int threads, doub
   for (int t = 0; t + 1 < threads; ++t) {
     const double r = pace_of(pace, t), count = count_cost * pace_of(pace, t + 1);
     const std::int64_t a = bounds[t];
-    const std::int64_t b = boundary(prefix, blocks, a, (tau - start) / r);
+    // The work X of range t that ends at tau: thread t fills A = W(a, mid) at r per unit and
+    // the tail after it at r * replay_cost, where the mid meets thread t + 1's count:
+    // start + r A = count (X - A). With the tail at full cost this is X = (tau - start) / r.
+    const double full = (tau - start) / r;
+    double budget = full;
+    if (replay_cost < 1.0) {
+      const double k = r * (1.0 - replay_cost) / (r + count);
+      budget = (tau - start * (1.0 - k)) / (r * replay_cost + k * count);
+      // A mid at a (the count done before thread t starts): all of range t replayed.
+      if (count * budget < start) budget = (tau - start) / (r * replay_cost);
+      budget = std::max(budget, full);
+    }
+    const std::int64_t b = boundary(prefix, blocks, a, budget);
     bounds[t + 1] = b;
     // The mid where thread t reaches it as thread t + 1 finishes counting the tail after it:
     // start + r W(a, m) = count W(m, b), at the block boundary nearest to it.
@@ -54,7 +67,7 @@ double greedy(const std::int64_t* prefix, std::int64_t blocks, int threads, doub
 
 void split_pipelined(const std::int64_t* prefix, std::int64_t blocks, int threads,
                      double count_cost, const double* pace, std::int64_t* bounds,
-                     std::int64_t* mids) {
+                     std::int64_t* mids, double replay_cost) {
   if (threads <= 1) {
     bounds[0] = 0;
     bounds[1] = blocks;
@@ -67,13 +80,13 @@ void split_pipelined(const std::int64_t* prefix, std::int64_t blocks, int thread
   double lo = 0.0, hi = static_cast<double>(prefix[blocks]) * (1.0 + count_cost) * slowest + 1.0;
   for (int iteration = 0; iteration < 60; ++iteration) {
     const double mid = 0.5 * (lo + hi);
-    if (greedy(prefix, blocks, threads, count_cost, pace, mid, bounds, mids) <= 0.0) {
+    if (greedy(prefix, blocks, threads, count_cost, replay_cost, pace, mid, bounds, mids) <= 0.0) {
       hi = mid;
     } else {
       lo = mid;
     }
   }
-  greedy(prefix, blocks, threads, count_cost, pace, hi, bounds, mids);
+  greedy(prefix, blocks, threads, count_cost, replay_cost, pace, hi, bounds, mids);
 }
 
 }  // namespace bgrid::detail

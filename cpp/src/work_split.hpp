@@ -20,18 +20,21 @@ namespace bgrid::detail {
  * count_cost) of thread t-1's range instead of count_cost of it.
  *
  * With `pace`, thread t takes pace[t] per unit of work (to count as to fill) instead of 1, and
- * every time above is scaled so: a thread on a slower core gets less. The ranges never change
- * the pairs found or their order, only which thread finds them.
+ * every time above is scaled so: a thread on a slower core gets less. With `replay_cost` < 1,
+ * thread t + 1 keeps the partners it counts, and thread t fills the tail of its range from them
+ * at replay_cost per unit (search_driver.hpp): every range but the last then ends later. The
+ * ranges never change the pairs found or their order, only which thread finds them.
  *
  * @param prefix   prefix sums of the block weights, blocks + 1 values, prefix[0] = 0
  * @param pace     null (all threads equally fast) or `threads` positive values
  * @param bounds   [out] threads + 1 block indices, bounds[0] = 0, bounds[threads] = blocks
  * @param mids     [out] threads block indices, bounds[t] <= mids[t] <= bounds[t + 1]
  *                 (mids[threads - 1] = blocks: nobody waits for the last thread)
+ * @param replay_cost  the cost of filling a kept tail, per unit of work (1: nothing is kept)
  */
 void split_pipelined(const std::int64_t* prefix, std::int64_t blocks, int threads,
                      double count_cost, const double* pace, std::int64_t* bounds,
-                     std::int64_t* mids);
+                     std::int64_t* mids, double replay_cost = 1.0);
 
 }  // namespace bgrid::detail
 

@@ -123,6 +123,38 @@ TEST(WorkSplit, PacesGiveTheSlowerThreadsLessWork) {
   }
 }
 
+TEST(WorkSplit, KeptTailsGiveTheFirstThreadMoreWork) {
+  // Two threads on even weights, thread 1 keeping what it counts and thread 0 filling its tail
+  // from that at rho per unit: thread 0 fills head A then tail X - A with A = c (X - A) (the
+  // count meets it at the mid), thread 1 starts there and fills the rest; both end at
+  // T = X (1 - (1 - rho) / (1 + c)) with X = total / (2 - (1 - rho + c) / (1 + c)).
+  const std::int64_t blocks = 400;
+  std::vector<std::int64_t> prefix(blocks + 1, 0);
+  for (std::int64_t b = 0; b < blocks; ++b) prefix[b + 1] = prefix[b] + 100;
+  const double total = static_cast<double>(prefix[blocks]), c = 0.3;
+  const auto work = [&](std::int64_t a, std::int64_t b) {
+    return static_cast<double>(prefix[b] - prefix[a]);
+  };
+  double first_range = 0.0;
+  for (double rho : {1.0, 0.8, 0.6, 0.4}) {
+    std::vector<std::int64_t> bounds(3, -1), mids(2, -1);
+    bgrid::detail::split_pipelined(prefix.data(), blocks, 2, c, nullptr, bounds.data(), mids.data(),
+                                   rho);
+    expect_valid(bounds, mids, blocks);
+    const double head = work(0, mids[0]), tail = work(mids[0], bounds[1]);
+    const double finish0 = head + rho * tail;
+    const double finish1 = std::max(head, c * tail) + work(bounds[1], blocks);
+    const double x = total / (2.0 - (1.0 - rho + c) / (1.0 + c));
+    const double ideal = x * (1.0 - (1.0 - rho) / (1.0 + c));
+    EXPECT_NEAR(finish0, finish1, 2.0 * 100.0) << rho;
+    EXPECT_NEAR(std::max(finish0, finish1), ideal, 2.0 * 100.0) << rho;
+    EXPECT_NEAR(work(0, bounds[1]), x, 2.0 * 100.0) << rho;
+    // The cheaper the replay, the larger the first range.
+    EXPECT_GT(work(0, bounds[1]), first_range) << rho;
+    first_range = work(0, bounds[1]);
+  }
+}
+
 TEST(WorkSplit, NoWorkGivesEmptyRanges) {
   std::vector<std::int64_t> prefix(11, 0);
   std::vector<std::int64_t> bounds(4, -1), mids(3, -1);
