@@ -48,6 +48,31 @@ struct FilterInput {
   const std::int32_t* outer = nullptr;
 };
 
+/// The outcome of each candidate that a filter tests, one bit each (1: accepted), appended in
+/// order to a stream of words: a particle's accepted candidates in a few bits, for a later pass
+/// that fills them without testing again (pair_search.hpp: keep_body, replay_body).
+struct CandidateBits {
+  std::uint64_t* words = nullptr;
+  std::uint64_t held_bits = 0;  // the bits after the last stored word
+  int held = 0;                 // how many
+  std::int64_t stored = 0;      // words stored
+
+  /// Appends the k low bits of mask (the bits above them are zero).
+  inline void append(std::uint64_t mask, int k) {
+    held_bits |= mask << held;
+    held += k;
+    if (held >= 64) {
+      words[stored++] = held_bits;
+      held -= 64;
+      held_bits = held > 0 ? mask >> (k - held) : 0;
+    }
+  }
+  /// Stores the held bits (a partial word, after the stored ones).
+  void finish() const {
+    if (held > 0) words[stored] = held_bits;
+  }
+};
+
 /// r2 of a pair, summed in the legacy order; dx receives x_i - x_j.
 template <int Dim>
 inline double squared_distance(const double* xi, const double* xj, double* dx) {
@@ -65,10 +90,12 @@ inline double squared_distance(const double* xi, const double* xj, double* dx) {
 }
 
 /// The portable filter: every candidate is stored and the count advances only on acceptance,
-/// so the loop has no unpredictable branch. Without kStore only b.m counts (a counting pass).
-template <int Dim, bool kUniform, bool kStore = true>
+/// so the loop has no unpredictable branch. Without kStore only b.m counts (a counting pass);
+/// with kBits the outcomes are appended to `bits` too.
+template <int Dim, bool kUniform, bool kStore = true, bool kBits = false>
 inline void filter_generic(const FilterInput& in, std::int32_t i, const double* xi, double hi,
-                           std::int64_t p, std::int64_t stop, Batch<Dim>& b) {
+                           std::int64_t p, std::int64_t stop, Batch<Dim>& b,
+                           CandidateBits* bits = nullptr) {
   int m = b.m;
   for (; p < stop; ++p) {
     const std::int32_t j = in.outer[p];
@@ -90,6 +117,7 @@ inline void filter_generic(const FilterInput& in, std::int32_t i, const double* 
       b.r2[m] = r2;
       if constexpr (!kUniform) b.hbar[m] = hbar;
     }
+    if constexpr (kBits) bits->append(ok ? 1 : 0, 1);
     m += ok ? 1 : 0;
   }
   b.m = m;
@@ -166,10 +194,10 @@ BGRID_TARGET_AVX2 inline void store_packed_avx2(Batch<Dim>& b, int m, int mask, 
 }
 
 /// Four candidates at a time: plain loads, the test, and a compress through a shuffle table.
-template <int Dim, bool kUniform, bool kStore = true>
+template <int Dim, bool kUniform, bool kStore = true, bool kBits = false>
 BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i, const double* xi,
                                           double hi, std::int64_t p, std::int64_t stop,
-                                          Batch<Dim>& b) {
+                                          Batch<Dim>& b, CandidateBits* bits = nullptr) {
   __m256d vxi[Dim];
   for (int d = 0; d < Dim; ++d) vxi[d] = _mm256_set1_pd(xi[d]);
   const __m256d threshold = _mm256_set1_pd(in.threshold);
@@ -220,6 +248,7 @@ BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i,
       _mm_storeu_si128(reinterpret_cast<__m128i*>(b.i + m), vi);
       store_packed_avx2<Dim, kUniform>(b, m, mask, d, r2, hbar);
     }
+    if constexpr (kBits) bits->append(static_cast<unsigned>(mask), static_cast<int>(left));
     m += __builtin_popcount(static_cast<unsigned>(mask));
   };
   for (; p + 4 <= stop; p += 4) step(std::true_type{}, 4);
@@ -229,22 +258,23 @@ BGRID_TARGET_AVX2 inline void filter_avx2(const FilterInput& in, std::int32_t i,
 
 #endif  // BGRID_X86_SIMD
 
-/// The filter of instruction set I (kStore false: count only).
-template <Isa I, int Dim, bool kUniform, bool kStore = true>
+/// The filter of instruction set I (kStore false: count only; kBits: the outcomes to `bits`).
+template <Isa I, int Dim, bool kUniform, bool kStore = true, bool kBits = false>
 inline void filter_candidates(const FilterInput& in, std::int32_t i, const double* xi, double hi,
-                              std::int64_t p, std::int64_t stop, Batch<Dim>& b) {
+                              std::int64_t p, std::int64_t stop, Batch<Dim>& b,
+                              CandidateBits* bits = nullptr) {
 #if BGRID_X86_SIMD
   if constexpr (I == Isa::kAvx512 || I == Isa::kAvx2) {
     // The AVX-512 search tests its candidates four at a time, like the AVX2 one, and evaluates
     // the kernels of the accepted ones eight at a time. An 8-lane filter with gathers, or with
     // eight 16-byte loads split by a permutation, was slower here (the 1000^2 lattice on one
     // thread, CPU time: 4 lanes 61-79 ms, gathers 72-85 ms, loads 121-127 ms).
-    filter_avx2<Dim, kUniform, kStore>(in, i, xi, hi, p, stop, b);
+    filter_avx2<Dim, kUniform, kStore, kBits>(in, i, xi, hi, p, stop, b, bits);
   } else {
-    filter_generic<Dim, kUniform, kStore>(in, i, xi, hi, p, stop, b);
+    filter_generic<Dim, kUniform, kStore, kBits>(in, i, xi, hi, p, stop, b, bits);
   }
 #else
-  filter_generic<Dim, kUniform, kStore>(in, i, xi, hi, p, stop, b);
+  filter_generic<Dim, kUniform, kStore, kBits>(in, i, xi, hi, p, stop, b, bits);
 #endif
 }
 

@@ -4,6 +4,7 @@
 #define BGRID_SRC_PAIR_SEARCH_HPP
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -88,6 +89,169 @@ inline std::int64_t count_body(const SearchInput& in, std::int64_t i0, std::int6
     total += b.m;
   }
   return total;
+}
+
+/// keep_body publishes its progress every this many particles.
+constexpr std::int64_t kKeepPublishEvery = 64;
+
+/**
+ * The pairs of particles [i0, i1), as count_body counts them, with the outcome of every
+ * candidate kept for replay_body: one bit per candidate (CandidateBits), from words[0] on, for
+ * each particle in turn, while they fit `room` words. `progress` receives, every
+ * kKeepPublishEvery particles and at the end, the first particle whose bits are not yet all
+ * stored (with release order: another thread may replay the particles before it while this one
+ * goes on); once a particle does not fit, the rest are only counted.
+ */
+template <Isa I, int Dim, bool kUniform>
+inline std::int64_t keep_body(const SearchInput& in, std::int64_t i0, std::int64_t i1,
+                              std::uint64_t* words, std::int64_t room,
+                              std::atomic<std::int64_t>& progress) {
+  Batch<Dim> b;
+  CandidateBits bits;
+  bits.words = words;
+  std::int64_t total = 0, i = i0, complete = i0;
+  const double* x = in.filter.x;
+  for (; i < i1; ++i) {
+    const std::int64_t first = in.pos[i] + 1, end = in.end[in.inner[i]];
+    if (bits.stored + (bits.held + (end - first) + 63) / 64 > room) break;
+    double xi[Dim];
+    for (int d = 0; d < Dim; ++d) xi[d] = x[i * Dim + d];
+    const double hi = kUniform ? 0.0 : in.filter.h[i];
+    const std::int64_t before = bits.stored;
+    b.m = 0;
+    filter_candidates<I, Dim, kUniform, false, true>(in.filter, static_cast<std::int32_t>(i), xi,
+                                                     hi, first, end, b, &bits);
+    total += b.m;
+    // A word stored now holds bits of particle i: those of the particles before it are all
+    // stored, and i's too when none is held.
+    if (bits.stored != before) complete = bits.held == 0 ? i + 1 : i;
+    if ((i + 1 - i0) % kKeepPublishEvery == 0) progress.store(complete, std::memory_order_release);
+  }
+  bits.finish();
+  progress.store(i, std::memory_order_release);
+  return i < i1 ? total + count_body<I, Dim, kUniform>(in, i, i1) : total;
+}
+
+#if BGRID_X86_SIMD
+/**
+ * Appends to the batch the pairs of particle i among its candidates outer[p, p + take) (take <=
+ * 64) whose bits in `accepted` are set: first their j, four candidates at a time through the
+ * compress table, then dx, r2 and hbar four pairs at a time, with the filter's operations
+ * (filter_avx2). The batch must have room for 64 more pairs and its slack.
+ */
+template <int Dim, bool kUniform, bool kValues>
+BGRID_TARGET_AVX2 inline void replay_run_avx2(const FilterInput& in, std::int32_t i,
+                                              const double* xi, double hi, std::int64_t p, int take,
+                                              std::uint64_t accepted, Batch<Dim>& b) {
+  alignas(16) std::int32_t js[64 + 4];
+  int count = 0;
+  const __m128i lane = _mm_set_epi32(3, 2, 1, 0);
+  for (int g = 0; g < take; g += 4) {
+    const auto mask = static_cast<unsigned>((accepted >> g) & 15);
+    if (mask == 0) continue;
+    const __m128i live = _mm_cmpgt_epi32(_mm_set1_epi32(take - g), lane);
+    const __m128i j = _mm_maskload_epi32(in.outer + p + g, live);
+    _mm_storeu_si128(
+        reinterpret_cast<__m128i*>(js + count),
+        _mm_shuffle_epi8(j, _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress[mask]))));
+    count += __builtin_popcount(mask);
+  }
+  const __m128i one = _mm_set1_epi32(1);
+  const __m128i vi = _mm_set1_epi32(i + 1);
+  __m256d vxi[Dim];
+  for (int d = 0; d < Dim; ++d) vxi[d] = _mm256_set1_pd(xi[d]);
+  const __m256d vhi = _mm256_set1_pd(hi), half = _mm256_set1_pd(0.5);
+  for (int g = 0; g < count; g += 4) {
+    const int m = b.m;
+    const __m128i jv = _mm_loadu_si128(reinterpret_cast<const __m128i*>(js + g));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(b.j + m), _mm_add_epi32(jv, one));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(b.i + m), vi);
+    if constexpr (kValues) {
+      // The lanes past the pairs read particle 0 and take x_i, as the filter's do.
+      const int left = count - g;
+      alignas(16) std::int32_t jl[4];
+      for (int e = 0; e < 4; ++e) jl[e] = e < left ? js[g + e] : 0;
+      __m256d xj[Dim];
+      load_coordinates_avx2<Dim>(in.x, jl, xj);
+      const __m256d live =
+          _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm_cmpgt_epi32(_mm_set1_epi32(left), lane)));
+      __m256d dv[Dim];
+      for (int a = 0; a < Dim; ++a) {
+        dv[a] = _mm256_sub_pd(vxi[a], _mm256_blendv_pd(vxi[a], xj[a], live));
+        _mm256_storeu_pd(b.dx[a] + m, dv[a]);
+      }
+      __m256d r2 = _mm256_mul_pd(dv[0], dv[0]);
+      for (int a = 1; a < Dim; ++a) r2 = _mm256_add_pd(r2, _mm256_mul_pd(dv[a], dv[a]));
+      _mm256_storeu_pd(b.r2 + m, r2);
+      if constexpr (!kUniform) {
+        __m256d hj = _mm256_set_pd(in.h[jl[3]], in.h[jl[2]], in.h[jl[1]], in.h[jl[0]]);
+        hj = _mm256_and_pd(hj, live);
+        _mm256_storeu_pd(b.hbar + m, _mm256_mul_pd(_mm256_add_pd(vhi, hj), half));
+      }
+    }
+    b.m = m + std::min(4, count - g);
+  }
+}
+#endif
+
+/**
+ * The pairs of particles [i0, i1) to the sink, as scan_body hands them over, from the bits that
+ * keep_body kept (particle i0's first at bit `bit` of `words`): each accepted candidate's dx,
+ * r2 and hbar computed as the filter computes them, and no candidate tested again. Returns the
+ * bit after particle i1 - 1's last.
+ */
+template <Isa I, int Dim, bool kUniform, class Sink>
+inline std::int64_t replay_body(const SearchInput& in, std::int64_t i0, std::int64_t i1,
+                                const std::uint64_t* words, std::int64_t bit, Sink& sink) {
+  Batch<Dim> b;
+  const double* x = in.filter.x;
+  const double* h = in.filter.h;
+  const std::int32_t* outer = in.filter.outer;
+  for (std::int64_t i = i0; i < i1; ++i) {
+    double xi[Dim];
+    for (int d = 0; d < Dim; ++d) xi[d] = x[i * Dim + d];
+    const double hi = kUniform ? 0.0 : h[i];
+    std::int64_t p = in.pos[i] + 1;
+    const std::int64_t end = in.end[in.inner[i]];
+    std::int64_t pairs = -b.m;  // the batch growth, across flushes
+    while (p < end) {
+      const int offset = static_cast<int>(bit & 63);
+      const int take = static_cast<int>(std::min<std::int64_t>(end - p, 64 - offset));
+      std::uint64_t accepted = words[bit >> 6] >> offset;
+      if (take < 64) accepted &= (std::uint64_t{1} << take) - 1;
+      if (b.m > kBatch - 64) {
+        pairs += b.m;
+        sink.template flush<I>(b);
+        b.m = 0;
+      }
+#if BGRID_X86_SIMD
+      if constexpr (I == Isa::kAvx512 || I == Isa::kAvx2) {
+        replay_run_avx2<Dim, kUniform, Sink::kValues>(in.filter, static_cast<std::int32_t>(i), xi,
+                                                      hi, p, take, accepted, b);
+      } else
+#endif
+      {
+        for (; accepted != 0; accepted &= accepted - 1) {
+          const std::int32_t j = outer[p + __builtin_ctzll(accepted)];
+          const int m = b.m;
+          if constexpr (Sink::kValues) {
+            double dx[Dim];
+            b.r2[m] = squared_distance<Dim>(xi, x + static_cast<std::int64_t>(j) * Dim, dx);
+            for (int d = 0; d < Dim; ++d) b.dx[d][m] = dx[d];
+            if constexpr (!kUniform) b.hbar[m] = (hi + h[j]) * 0.5;
+          }
+          b.i[m] = static_cast<std::int32_t>(i + 1);
+          b.j[m] = j + 1;
+          b.m = m + 1;
+        }
+      }
+      p += take;
+      bit += take;
+    }
+    sink.row(i, pairs + b.m);
+  }
+  if (b.m > 0) sink.template flush<I>(b);
+  return bit;
 }
 
 /**

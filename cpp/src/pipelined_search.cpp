@@ -10,6 +10,8 @@ namespace {
 // Particle i's candidates: the particles after it in the outer list of its inner cell.
 struct OuterListWalk {
   static constexpr bool kRuns = false;
+  // The pipelined search's count keeps the partners, for the fill to replay.
+  static constexpr bool kKeeps = true;
   template <int Dim>
   static std::int64_t weight(const SearchInput& in, std::int64_t i) {
     return in.end[in.inner[i]] - in.pos[i] - 1;

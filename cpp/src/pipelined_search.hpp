@@ -25,9 +25,12 @@ struct SearchPace {
   // per walk (the outer lists, the run grid) and dimension: counting's time relative to filling
   // (0: none yet)
   double count_cost[2][3] = {};
+  // per dimension: the time of filling a tail from the partners kept for it, per unit of work,
+  // relative to filling the range before it (0: none yet; the outer lists only keep them)
+  double replay_cost[3] = {};
   // The last call's measurements, per thread: the time it took to count the tail it counted,
-  // and to fill its own range.
-  std::vector<double> count_time, fill_time;
+  // to fill its own range, and to fill it up to its mid.
+  std::vector<double> count_time, fill_time, head_time;
 };
 
 /// The scratch space of the parallel search; it persists in the finder so that calls reuse it.
@@ -38,13 +41,20 @@ struct SearchScratch {
   Buffer<double> block_estimates;     // per block: its expected pairs (the any-order slots)
   Buffer<OutputSlot> slots;           // per chunk: its slot of the output (any order)
   Buffer<std::int64_t> chunk_bounds;  // the chunks' first blocks (any order)
-  std::unique_ptr<std::atomic<std::int64_t>[]> published;  // per thread: a position, -1 until known
+  // Per thread after the first: the outcomes of the candidates it tested while counting the
+  // tail of the range before its own, one bit each, for the thread of that range to replay
+  // (search_driver.hpp: plan_kept), in equal segments.
+  Buffer<std::uint64_t> kept;
+  // Per thread: an output position, -1 until known; then per thread: how far its kept partners
+  // reach.
+  std::unique_ptr<std::atomic<std::int64_t>[]> published;
   int published_size = 0;
 
   std::size_t bytes() const {
     return private_counts.bytes() + block_pairs.bytes() + block_estimates.bytes() + slots.bytes() +
-           chunk_bounds.bytes() +
-           (pace.pace.capacity() + pace.count_time.capacity() + pace.fill_time.capacity()) *
+           chunk_bounds.bytes() + kept.bytes() +
+           (pace.pace.capacity() + pace.count_time.capacity() + pace.fill_time.capacity() +
+            pace.head_time.capacity()) *
                sizeof(double);
   }
 };

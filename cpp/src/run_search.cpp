@@ -11,6 +11,7 @@ namespace {
 // pairs come with either particle first in the caller's numbering: the sink of kRuns.
 struct RunWalk {
   static constexpr bool kRuns = true;
+  static constexpr bool kKeeps = false;
   template <int Dim>
   static std::int64_t weight(const SearchInput& in, std::int64_t a) {
     std::int64_t lo[5], hi[5];

@@ -9,15 +9,18 @@
 // count_body<I, Dim, kUniform>(in, i0, i1) (the pairs of a range, nothing written),
 // scan_body<I, Dim, kUniform>(in, i0, i1, sink) (the pairs of a range, to a WriteSink), both for
 // the instruction set I, count_in_order<Dim, kUniform>(isa, in, i0, i1) (the pipeline's count:
-// count_body's, through count_pairs, or one that the canonical order's input allows), and kRuns
+// count_body's, through count_pairs, or one that the canonical order's input allows), kRuns
 // (the WriteSink's; a Walk with kRuns searches in any order, unless options.caller_order says
-// its cell order is the caller's).
+// its cell order is the caller's) and kKeeps (the pipeline's count keeps the outcome of every
+// candidate, for the fill to replay: keep_body and replay_body of pair_search.hpp, which walk
+// the outer lists).
 #ifndef BGRID_SRC_SEARCH_DRIVER_HPP
 #define BGRID_SRC_SEARCH_DRIVER_HPP
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <new>
 
 #include "output_slots.hpp"
 #include "parallel.hpp"
@@ -61,6 +64,76 @@ BGRID_FLATTEN BGRID_TARGET_AVX512 std::int64_t count_avx512(const SearchInput& i
 }
 #endif
 
+// The same for keeping the candidates' outcomes and replaying them (pair_search.hpp:
+// keep_body, replay_body).
+template <int Dim, bool kUniform>
+BGRID_FLATTEN std::int64_t keep_generic(const SearchInput& in, std::int64_t i0, std::int64_t i1,
+                                        std::uint64_t* words, std::int64_t room,
+                                        std::atomic<std::int64_t>& progress) {
+  return keep_body<Isa::kGeneric, Dim, kUniform>(in, i0, i1, words, room, progress);
+}
+template <int Dim, bool kUniform, class Sink>
+BGRID_FLATTEN std::int64_t replay_generic(const SearchInput& in, std::int64_t i0, std::int64_t i1,
+                                          const std::uint64_t* words, std::int64_t bit,
+                                          Sink& sink) {
+  return replay_body<Isa::kGeneric, Dim, kUniform>(in, i0, i1, words, bit, sink);
+}
+#if BGRID_X86_SIMD
+template <int Dim, bool kUniform>
+BGRID_FLATTEN BGRID_TARGET_AVX2 std::int64_t keep_avx2(const SearchInput& in, std::int64_t i0,
+                                                       std::int64_t i1, std::uint64_t* words,
+                                                       std::int64_t room,
+                                                       std::atomic<std::int64_t>& progress) {
+  return keep_body<Isa::kAvx2, Dim, kUniform>(in, i0, i1, words, room, progress);
+}
+template <int Dim, bool kUniform>
+BGRID_FLATTEN BGRID_TARGET_AVX512 std::int64_t keep_avx512(const SearchInput& in, std::int64_t i0,
+                                                           std::int64_t i1, std::uint64_t* words,
+                                                           std::int64_t room,
+                                                           std::atomic<std::int64_t>& progress) {
+  return keep_body<Isa::kAvx512, Dim, kUniform>(in, i0, i1, words, room, progress);
+}
+template <int Dim, bool kUniform, class Sink>
+BGRID_FLATTEN BGRID_TARGET_AVX2 std::int64_t replay_avx2(const SearchInput& in, std::int64_t i0,
+                                                         std::int64_t i1,
+                                                         const std::uint64_t* words,
+                                                         std::int64_t bit, Sink& sink) {
+  return replay_body<Isa::kAvx2, Dim, kUniform>(in, i0, i1, words, bit, sink);
+}
+template <int Dim, bool kUniform, class Sink>
+BGRID_FLATTEN BGRID_TARGET_AVX512 std::int64_t replay_avx512(const SearchInput& in, std::int64_t i0,
+                                                             std::int64_t i1,
+                                                             const std::uint64_t* words,
+                                                             std::int64_t bit, Sink& sink) {
+  return replay_body<Isa::kAvx512, Dim, kUniform>(in, i0, i1, words, bit, sink);
+}
+#endif
+
+/// keep_body with the instruction set `isa`.
+template <int Dim, bool kUniform>
+std::int64_t keep_pairs(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1,
+                        std::uint64_t* words, std::int64_t room,
+                        std::atomic<std::int64_t>& progress) {
+#if BGRID_X86_SIMD
+  if (isa == Isa::kAvx512) return keep_avx512<Dim, kUniform>(in, i0, i1, words, room, progress);
+  if (isa == Isa::kAvx2) return keep_avx2<Dim, kUniform>(in, i0, i1, words, room, progress);
+#endif
+  (void)isa;
+  return keep_generic<Dim, kUniform>(in, i0, i1, words, room, progress);
+}
+
+/// replay_body with the instruction set `isa`.
+template <int Dim, bool kUniform, class Sink>
+std::int64_t replay_pairs(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1,
+                          const std::uint64_t* words, std::int64_t bit, Sink& sink) {
+#if BGRID_X86_SIMD
+  if (isa == Isa::kAvx512) return replay_avx512<Dim, kUniform>(in, i0, i1, words, bit, sink);
+  if (isa == Isa::kAvx2) return replay_avx2<Dim, kUniform>(in, i0, i1, words, bit, sink);
+#endif
+  (void)isa;
+  return replay_generic<Dim, kUniform>(in, i0, i1, words, bit, sink);
+}
+
 /// The search of particles [i0, i1) with the instruction set `isa`.
 template <class Walk, int Dim, bool kUniform, class Sink>
 void scan_particles(Isa isa, const SearchInput& in, std::int64_t i0, std::int64_t i1, Sink& sink) {
@@ -99,6 +172,10 @@ constexpr int kBlocksPerThread = 64;
 constexpr std::int64_t kWeightSample = 8;
 constexpr std::int64_t kParticleWork = 8;
 constexpr double kCountCost[2][3] = {{0.22, 0.3, 0.3}, {0.05, 0.3, 0.3}};
+// The replay cost (work_split.hpp) of the outer lists before a call has measured it, and the
+// least that learn_pace accepts.
+constexpr double kReplayCost = 0.6;
+constexpr double kMinReplayCost = 0.2;
 
 // The state a pipelined search shares among its threads.
 struct Pipeline {
@@ -111,10 +188,14 @@ struct Pipeline {
   std::int64_t* mids = nullptr;        // the same as particles (team values)
   std::int64_t* filled = nullptr;      // per thread: the end of its pairs in the output
   int* priv = nullptr;                 // (threads - 1) * n: the counts of threads 1, 2, ...
-  std::atomic<std::int64_t>* at_mid = nullptr;  // per thread: its output position at its mid,
-                                                // -1 until it gets there
-  int team = 1;                                 // the threads the region got
-  SearchPace* pace = nullptr;                   // the speeds learnt from the last calls
+  std::atomic<std::int64_t>* at_mid = nullptr;     // per thread: its output position at its mid,
+                                                   // -1 until it gets there
+  std::atomic<std::int64_t>* kept_upto = nullptr;  // per thread t >= 1: the first particle of
+                                                   // range t-1's tail not yet kept
+  std::uint64_t* kept = nullptr;  // thread t's kept bits at kept + (t - 1) * kept_room
+  std::int64_t kept_room = 0;     // words per thread (0: nothing kept)
+  int team = 1;                   // the threads the region got
+  SearchPace* pace = nullptr;     // the speeds learnt from the last calls
 };
 
 // The blocks and the scratch space for a search of n particles on up to `threads` threads.
@@ -130,16 +211,18 @@ inline Pipeline prepare(std::int64_t n, int threads, SearchScratch& scratch) {
   p.mid_blocks = p.filled + threads + 1;
   p.mids = p.mid_blocks + threads + 1;
   p.priv = scratch.private_counts.ensure(static_cast<std::size_t>(threads - 1) * n);
-  if (scratch.published_size < threads) {
-    scratch.published.reset(new std::atomic<std::int64_t>[threads]);
-    scratch.published_size = threads;
+  if (scratch.published_size < 2 * threads) {
+    scratch.published.reset(new std::atomic<std::int64_t>[2 * threads]);
+    scratch.published_size = 2 * threads;
   }
   p.at_mid = scratch.published.get();
+  p.kept_upto = p.at_mid + threads;
   SearchPace& pace = scratch.pace;
   if (pace.pace.size() < static_cast<std::size_t>(threads)) {
     pace.pace.assign(static_cast<std::size_t>(threads), 1.0);
     pace.count_time.assign(static_cast<std::size_t>(threads), 0.0);
     pace.fill_time.assign(static_cast<std::size_t>(threads), 0.0);
+    pace.head_time.assign(static_cast<std::size_t>(threads), 0.0);
     pace.team = 0;
   }
   p.pace = &pace;
@@ -160,14 +243,20 @@ void weigh_blocks(const SearchInput& in, const Pipeline& p) {
   }
 }
 
-// The ranges of the team's threads, from the block weights and, with `paced`, the paces learnt
-// for this team (one thread runs this).
-inline void split_ranges(Pipeline& p, int team, double count_cost, bool paced) {
+// The block weights become their prefix sums (one thread runs this).
+inline void sum_weights(Pipeline& p, int team) {
   p.team = team;
   p.prefix[0] = 0;
   for (std::int64_t b = 0; b < p.blocks; ++b) p.prefix[b + 1] += p.prefix[b];
+}
+
+// The ranges of the team's threads, from the summed block weights and, with `paced`, the paces
+// learnt for this team (one thread runs this).
+inline void split_ranges(Pipeline& p, int team, double count_cost, bool paced,
+                         double replay_cost = 1.0) {
+  p.team = team;
   const double* pace = paced && p.pace->team == team ? p.pace->pace.data() : nullptr;
-  split_pipelined(p.prefix, p.blocks, team, count_cost, pace, p.bounds, p.mid_blocks);
+  split_pipelined(p.prefix, p.blocks, team, count_cost, pace, p.bounds, p.mid_blocks, replay_cost);
   // The first particle of a block; block `blocks` starts at n.
   const auto first = [&p](std::int64_t b) {
     std::int64_t i0, i1;
@@ -177,6 +266,30 @@ inline void split_ranges(Pipeline& p, int team, double count_cost, bool paced) {
   for (int u = 0; u <= team; ++u) p.begins[u] = first(p.bounds[u]);
   for (int u = 0; u < team; ++u) p.mids[u] = first(p.mid_blocks[u]);
   for (int u = 0; u < team; ++u) p.at_mid[u].store(-1, std::memory_order_relaxed);
+  for (int u = 1; u < team; ++u) p.kept_upto[u].store(p.mids[u - 1], std::memory_order_relaxed);
+}
+
+// Room for the bits that the threads after the first keep (keep_body), thread t's for the tail
+// of range t-1: as many as the candidates of 3/(2 team) of the work, from the block weights
+// (each sampled particle's candidates plus kParticleWork, every kWeightSample-th), so that a
+// split by uneven paces still fits most of its tail. An input's weights change little from call
+// to call, so the room rarely grows; where a tail does not fit, its rest is counted and
+// searched as without keeping. One thread runs this, after the weights are summed; a failed
+// allocation keeps nothing rather than fail the call.
+inline void plan_kept(Pipeline& p, SearchScratch& scratch) {
+  p.kept = nullptr;
+  p.kept_room = 0;
+  const int team = p.team;
+  if (team < 2) return;
+  const double candidates = static_cast<double>(kWeightSample * p.prefix[p.blocks]);
+  const auto room = static_cast<std::int64_t>(1.5 * candidates / team / 64.0) + 1;
+  try {
+    p.kept =
+        scratch.kept.ensure(static_cast<std::size_t>(room) * static_cast<std::size_t>(team - 1));
+    p.kept_room = room;
+  } catch (const std::bad_alloc&) {
+    p.kept = nullptr;
+  }
 }
 
 // Where thread t's pairs start in the output, once the tail of range t-1 has been counted:
@@ -203,17 +316,40 @@ inline double seconds_between(std::chrono::steady_clock::time_point a,
 // lists, 1: the run grid) in dimension `dim`. Half of the old values stays, so that one
 // disturbed call moves the next split half way; the cost stays within a factor 2 of
 // `default_cost` (measured on lattices) and the paces within 4 of each other's mean. A thread
-// that had no work, or no measurable time, leaves all as it was.
-inline void learn_pace(const Pipeline& p, int walk, int dim, double default_cost) {
+// that had no work, or no measurable time, leaves all as it was. With the tails kept at
+// `replay_cost` (the split's), each tail's time per unit of work relative to its head's
+// (pace.head_time) refines the replay cost of dimension `dim`, kept within [kMinReplayCost, 1].
+inline void learn_pace(const Pipeline& p, int walk, int dim, double default_cost,
+                       double replay_cost) {
   SearchPace& s = *p.pace;
   const int team = p.team;
   if (team < 2) return;
   const auto work = [&p](std::int64_t a, std::int64_t b) {
     return static_cast<double>(p.prefix[b] - p.prefix[a]);
   };
+  // With kept tails (replay_cost < 1), a tail's filling time against its head's teaches the
+  // replay cost; a range's work counts its tail at the replay cost the split assumed.
+  if (replay_cost < 1.0) {
+    double sum = 0.0;
+    int measured = 0;
+    for (int t = 0; t + 1 < team; ++t) {
+      const double head = work(p.bounds[t], p.mid_blocks[t]);
+      const double tail = work(p.mid_blocks[t], p.bounds[t + 1]);
+      const double head_time = s.head_time[t], tail_time = s.fill_time[t] - s.head_time[t];
+      if (head <= 0.0 || tail <= 0.0 || head_time <= 0.0 || tail_time <= 0.0) continue;
+      sum += (tail_time / tail) / (head_time / head);
+      ++measured;
+    }
+    if (measured > 0) {
+      double& learnt = s.replay_cost[dim - 1];
+      const double cost = sum / measured;
+      learnt = std::clamp(learnt > 0.0 ? 0.5 * (learnt + cost) : cost, kMinReplayCost, 1.0);
+    }
+  }
   double mean = 0.0;
   for (int t = 0; t < team; ++t) {
-    const double w = work(p.bounds[t], p.bounds[t + 1]);
+    double w = work(p.bounds[t], p.bounds[t + 1]);
+    if (t + 1 < team) w -= (1.0 - replay_cost) * work(p.mid_blocks[t], p.bounds[t + 1]);
     if (w <= 0.0 || s.fill_time[t] <= 0.0) return;
     s.fill_time[t] /= w;  // now per unit of work
     mean += s.fill_time[t] / team;
@@ -271,6 +407,12 @@ inline void sum_counts(int* countiac, const Pipeline& p, bool everywhere) {
 // from the block weights and the paces learnt in the last calls (learn_pace); the output does
 // not depend on them, since each range's pairs follow the previous range's. Each thread adds its
 // pairs to its own part of countiac (thread 0 to countiac itself), summed at the end.
+//
+// With a Walk that keeps (kKeeps), the count is not work thrown away: thread t keeps one bit per
+// candidate it tests (keep_body), and thread t-1, on reaching the tail, fills it from those bits
+// (replay_body) without testing a candidate again, as far as they reach when it gets there. The
+// split then gives range t-1 the more work that its cheaper tail allows (the replay cost, learnt
+// as the counting cost is). It is used in 3-D only (see kKeeps below).
 template <class Walk, int Dim, KernelType Kind, bool kUniform, bool kKernel>
 std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const SearchOutput& out,
                               int* countiac, int threads, const std::int32_t* perm,
@@ -283,6 +425,13 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
   constexpr int kWalk = Walk::kRuns ? 1 : 0;
   const double learnt_cost = p.pace->count_cost[kWalk][Dim - 1];
   const double count_cost = learnt_cost > 0.0 ? learnt_cost : kCountCost[kWalk][Dim - 1];
+  // Keeping pays where the candidate test is a large part of filling a pair: in 3-D (7
+  // candidates a pair on the lattice) the two threads' time fell by 8 to 12 %; in 2-D (3.4) it
+  // ranged from 9 % slower to 7 % faster between runs, no gain; 1-D has fewer still.
+  constexpr bool kKeeps = Walk::kKeeps && Dim == 3;
+  const double learnt_replay = p.pace->replay_cost[Dim - 1];
+  bool keeps = false;  // whether thread t keeps the bits of the tail it counts
+  double replay_cost = 1.0;
 #pragma omp parallel num_threads(threads)
   {
     const int t = thread_index();
@@ -297,15 +446,30 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
     }
     weigh_blocks<Walk, Dim>(in, p);
 #pragma omp single
-    split_ranges(p, team_size(), count_cost, true);
+    {
+      sum_weights(p, team_size());
+      if constexpr (kKeeps) {
+        plan_kept(p, scratch);
+        keeps = p.kept_room > 0;
+        if (keeps) replay_cost = learnt_replay > 0.0 ? learnt_replay : kReplayCost;
+      }
+      split_ranges(p, team_size(), count_cost, true, replay_cost);
+    }
     const std::int64_t begin = p.begins[t], mid = p.mids[t], stop = p.begins[t + 1];
     // Thread t >= 1 counts the tail of range t-1 (from that thread's mid on) to learn where its
     // own pairs start.
     const Clock::time_point counting = Clock::now();
     std::int64_t offset = 0;
     if (t > 0) {
-      const std::int64_t tail =
-          Walk::template count_in_order<Dim, kUniform>(isa, in, p.mids[t - 1], begin);
+      std::int64_t tail;
+      if constexpr (kKeeps) {
+        tail = keeps ? keep_pairs<Dim, kUniform>(isa, in, p.mids[t - 1], begin,
+                                                 p.kept + (t - 1) * p.kept_room, p.kept_room,
+                                                 p.kept_upto[t])
+                     : Walk::template count_in_order<Dim, kUniform>(isa, in, p.mids[t - 1], begin);
+      } else {
+        tail = Walk::template count_in_order<Dim, kUniform>(isa, in, p.mids[t - 1], begin);
+      }
       p.pace->count_time[t] = seconds_between(counting, Clock::now());
       offset = wait_for_offset(p, t, tail);
     }
@@ -317,14 +481,31 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
     // Up to the mid, where sink.k is the output position of the tail that thread t + 1 counted.
     scan_particles<Walk, Dim, kUniform>(isa, in, begin, mid, sink);
     p.at_mid[t].store(sink.k, std::memory_order_release);
-    scan_particles<Walk, Dim, kUniform>(isa, in, mid, stop, sink);
+    p.pace->head_time[t] = seconds_between(filling, Clock::now());
+    // The tail: what thread t + 1 kept of it is replayed (it is ahead: counting is faster than
+    // filling), and once this thread catches up with it, the rest is searched.
+    std::int64_t from = mid;
+    if constexpr (kKeeps) {
+      if (keeps && t + 1 < team_size()) {
+        const std::uint64_t* words = p.kept + t * p.kept_room;
+        std::int64_t bit = 0;
+        for (;;) {
+          const std::int64_t upto =
+              std::min(stop, p.kept_upto[t + 1].load(std::memory_order_acquire));
+          if (upto <= from) break;
+          bit = replay_pairs<Dim, kUniform>(isa, in, from, upto, words, bit, sink);
+          from = upto;
+        }
+      }
+    }
+    scan_particles<Walk, Dim, kUniform>(isa, in, from, stop, sink);
     sink.finish();
     p.pace->fill_time[t] = seconds_between(filling, Clock::now());
     p.filled[t] = sink.k;
 #pragma omp barrier
     sum_counts(countiac, p, perm != nullptr);
   }
-  learn_pace(p, kWalk, Dim, kCountCost[kWalk][Dim - 1]);
+  learn_pace(p, kWalk, Dim, kCountCost[kWalk][Dim - 1], replay_cost);
   return p.filled[p.team - 1];
 }
 
@@ -353,7 +534,10 @@ int search_in_parts(const SearchInput& in, std::int64_t n, const SearchOutput* o
     const int t = thread_index();
     weigh_blocks<Walk, Dim>(in, p);
 #pragma omp single
-    split_ranges(p, team_size(), 0.0, false);
+    {
+      sum_weights(p, team_size());
+      split_ranges(p, team_size(), 0.0, false);
+    }
     const std::int64_t begin = p.begins[t], stop = p.begins[t + 1];
     int* counts = t == 0 ? countiac : p.priv + static_cast<std::size_t>(t - 1) * n;
     if (t > 0) std::fill(counts + begin, counts + n, 0);
@@ -448,9 +632,7 @@ std::int64_t slotted_search(const SearchInput& in, std::int64_t n, const SearchO
     estimate_blocks<Walk, Dim, kUniform>(isa, in, p, estimate);
 #pragma omp single
     {
-      p.team = team_size();
-      p.prefix[0] = 0;
-      for (std::int64_t b = 0; b < p.blocks; ++b) p.prefix[b + 1] += p.prefix[b];
+      sum_weights(p, team_size());
       chunks =
           std::min<std::int64_t>(p.blocks, static_cast<std::int64_t>(p.team) * kChunksPerThread);
       split_pipelined(p.prefix, p.blocks, static_cast<int>(chunks), 0.0, nullptr, chunk_bounds,

@@ -15,11 +15,12 @@ add_executable(bgrid_cpp_tests
   run_search_test.cpp
   input_scan_test.cpp
   concurrency_test.cpp
-  order_test.cpp)
+  order_test.cpp
+  kept_tail_test.cpp)
 target_include_directories(bgrid_cpp_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}
   # internal headers under test (exact_radius, simd_isa, work_split, output_slots, run_grid,
-  # run_search, input_scan)
+  # run_search, input_scan, the search driver and the bounding grid)
   ${PROJECT_SOURCE_DIR}/cpp/src)
 target_link_libraries(bgrid_cpp_tests PRIVATE
   bgrid GTest::gtest_main bgrid_warnings bgrid_exact_fp bgrid_native)
