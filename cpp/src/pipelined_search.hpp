@@ -25,8 +25,8 @@ struct SearchPace {
   // per walk (the outer lists, the run grid) and dimension: counting's time relative to filling
   // (0: none yet)
   double count_cost[2][3] = {};
-  // per dimension: the time of filling a tail from the partners kept for it, per unit of work,
-  // relative to filling the range before it (0: none yet; the outer lists only keep them)
+  // per dimension: the time of filling a tail from the bits kept for it, per unit of work,
+  // relative to filling the range before it (0: none yet; only the outer lists keep them)
   double replay_cost[3] = {};
   // The last call's measurements, per thread: the time it took to count the tail it counted,
   // to fill its own range, and to fill it up to its mid.
@@ -45,7 +45,7 @@ struct SearchScratch {
   // tail of the range before its own, one bit each, for the thread of that range to replay
   // (search_driver.hpp: plan_kept), in equal segments.
   Buffer<std::uint64_t> kept;
-  // Per thread: an output position, -1 until known; then per thread: how far its kept partners
+  // Per thread: an output position, -1 until known; then per thread: how far its kept bits
   // reach.
   std::unique_ptr<std::atomic<std::int64_t>[]> published;
   int published_size = 0;
