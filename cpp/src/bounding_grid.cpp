@@ -74,25 +74,35 @@ inline void register_particle(std::int32_t id, std::int64_t base, const std::uin
   }
 }
 
-// Inclusive prefix sums along every axis: the difference array becomes per-cell counts.
+// Inclusive prefix sums along every axis over the cells [cb, ce), which hold whole rows of the
+// slowest axis (a part's slab, see part_slabs): the difference array becomes per-cell counts.
+// The cells below the slab are zero by construction and are not read.
 template <int Dim>
-void integrate(std::int64_t* a, const Strides& extent, std::int64_t cells) {
+void integrate(std::int64_t* a, const Strides& extent, std::int64_t cb, std::int64_t ce) {
   const std::int64_t e0 = extent[0];
-  for (std::int64_t row = 0; row < cells; row += e0)
+  if constexpr (Dim == 1) {
+    // The slab is a range of cells along the one axis.
+    for (std::int64_t c = cb + 1; c < ce; ++c) a[c] += a[c - 1];
+    return;
+  }
+  for (std::int64_t row = cb; row < ce; row += e0)
     for (std::int64_t x = 1; x < e0; ++x) a[row + x] += a[row + x - 1];
-  if constexpr (Dim >= 2) {
+  if constexpr (Dim == 2) {
+    for (std::int64_t row = cb + e0; row < ce; row += e0) {
+      const std::int64_t* below = a + row - e0;
+      for (std::int64_t x = 0; x < e0; ++x) a[row + x] += below[x];
+    }
+  }
+  if constexpr (Dim == 3) {
     const std::int64_t plane = e0 * extent[1];
-    for (std::int64_t p = 0; p < cells; p += plane)
+    for (std::int64_t p = cb; p < ce; p += plane)
       for (std::int64_t y = 1; y < extent[1]; ++y) {
         std::int64_t* row = a + p + y * e0;
         const std::int64_t* below = row - e0;
         for (std::int64_t x = 0; x < e0; ++x) row[x] += below[x];
       }
-  }
-  if constexpr (Dim == 3) {
-    const std::int64_t plane = e0 * extent[1];
-    for (std::int64_t z = 1; z < extent[2]; ++z) {
-      std::int64_t* cur = a + z * plane;
+    for (std::int64_t p = cb + plane; p < ce; p += plane) {
+      std::int64_t* cur = a + p;
       const std::int64_t* prev = cur - plane;
       for (std::int64_t k = 0; k < plane; ++k) cur[k] += prev[k];
     }
@@ -164,13 +174,47 @@ Shape shape_of(const GridLayout& layout, std::int64_t max_cells) {
   return s;
 }
 
+// The slab of each part: the cells its difference array can touch, whole rows of the slowest
+// axis position, from the lowest row its particles reach to one past the highest (where the
+// upper corners land); slab[2p] and slab[2p + 1] are its first and end cell. Every phase that
+// sweeps a part's array (zeroing, integration, the sums and the cursors) sweeps only its slab,
+// so that where the numbering follows space, each thread sweeps about its share of the grid
+// instead of all of it. The rows come from the part's coordinate bounds: cell_of is monotone,
+// and the vector assignment computes exactly what it computes, so no particle of the part
+// reaches beyond them. `rows` maps a row to its compressed number (null: not compressed); the
+// part's extreme rows are reached, by the particles at its bounds, so they are mapped. Without
+// bounds every slab is the whole grid.
+template <int Dim>
+void part_slabs(const Shape& s, int parts, const PartBounds& bounds, const std::int32_t* rows,
+                std::int64_t* slab) {
+  constexpr int a = Dim - 1;
+  const std::int64_t stride = s.geometry.stride[a];
+  const AxisCells& c = s.geometry;
+  for (int p = 0; p < parts; ++p) {
+    slab[2 * p] = 0;
+    slab[2 * p + 1] = s.cells;
+    if (bounds.lo == nullptr) continue;
+    const double lo = bounds.lo[p * bounds.step + c.axis[a]];
+    const double hi = bounds.hi[p * bounds.step + c.axis[a]];
+    std::int64_t first = cell_of(lo - c.reach, c.lo[a], c.inv[a], c.last[a]);
+    std::int64_t last = cell_of(hi + c.reach, c.lo[a], c.inv[a], c.last[a]);
+    if (rows != nullptr) {
+      if (rows[first] < 0 || rows[last] < 0) continue;
+      first = rows[first];
+      last = rows[last];
+    }
+    slab[2 * p] = first * stride;
+    slab[2 * p + 1] = (last + 2) * stride;
+  }
+}
+
 // Phase 1, assign cells: the inner cell of each particle and how many cells it reaches on
 // either side; for an uncompressed grid also the corners of its reach box, in the difference
 // array of its part. Returns the number of registrations, or -1 when a reach does not fit the
 // span's byte.
 template <int Dim>
 std::int64_t assign_phase(const double* x, std::int64_t n, const Shape& s, int parts,
-                          GridStorage& g) {
+                          const PartBounds& bounds, GridStorage& g) {
   const bool compressed = s.geometry.compressed;
   std::int32_t* inner = g.inner.ensure(n);
   std::uint8_t* span = g.span.ensure(n * 2 * Dim);
@@ -179,6 +223,8 @@ std::int64_t assign_phase(const double* x, std::int64_t n, const Shape& s, int p
   std::int64_t* regs_of_part = sums;
   std::int64_t* wide_of_part = sums + parts;
   std::int64_t* counts = compressed ? nullptr : g.counts.ensure(parts * s.cells);
+  std::int64_t* slab = g.slabs.ensure(2 * parts);
+  if (!compressed) part_slabs<Dim>(s, parts, bounds, nullptr, slab);
   const std::int64_t cells = s.cells;
   const Isa isa = active_isa();
 #pragma omp parallel num_threads(parts)
@@ -187,7 +233,7 @@ std::int64_t assign_phase(const double* x, std::int64_t n, const Shape& s, int p
     int wide = 0;
     split_range(n, parts, part, b, e);
     std::int64_t* diff = counts != nullptr ? counts + part * cells : nullptr;
-    if (diff != nullptr) std::fill(diff, diff + cells, 0);
+    if (diff != nullptr) std::fill(diff + slab[2 * part], diff + slab[2 * part + 1], 0);
     regs_of_part[part] =
         assign_cells<Dim>(isa, x, b, e, s.geometry, inner, span, coord, diff, wide);
     wide_of_part[part] = wide;
@@ -207,8 +253,8 @@ std::int64_t assign_phase(const double* x, std::int64_t n, const Shape& s, int p
 // the difference array of its part. Returns false, with the cell count it would need, when the
 // rows left are still too many cells.
 template <int Dim>
-bool compress_phase(std::int64_t n, std::int64_t max_cells, int parts, Shape& s, GridStorage& g,
-                    double& cells_needed) {
+bool compress_phase(std::int64_t n, std::int64_t max_cells, int parts, const PartBounds& bounds,
+                    Shape& s, GridStorage& g, double& cells_needed) {
   std::int64_t map_size = 0;
   for (int a = 0; a < Dim; ++a) map_size += s.n_of[a] + 1;
   std::int32_t* map = g.axis_map.ensure(map_size);
@@ -229,12 +275,14 @@ bool compress_phase(std::int64_t n, std::int64_t max_cells, int parts, Shape& s,
   std::int64_t* counts = g.counts.ensure(parts * cells);
   std::array<const std::int32_t*, 3> axis{map, map, map};
   for (int a = 1; a < Dim; ++a) axis[a] = axis[a - 1] + s.n_of[a - 1] + 1;
+  std::int64_t* slab = g.slabs.data();
+  part_slabs<Dim>(s, parts, bounds, axis[Dim - 1], slab);
 #pragma omp parallel num_threads(parts)
   for (int part = thread_index(); part < parts; part += team_size()) {
     std::int64_t b, e;
     split_range(n, parts, part, b, e);
     std::int64_t* diff = counts + part * cells;
-    std::fill(diff, diff + cells, 0);
+    std::fill(diff + slab[2 * part], diff + slab[2 * part + 1], 0);
     for (std::int64_t j = b; j < e; ++j) {
       std::int64_t lin = 0;
       for (int d = 0; d < Dim; ++d) lin += axis[d][coord[j * Dim + d]] * stride[d];
@@ -248,18 +296,19 @@ bool compress_phase(std::int64_t n, std::int64_t max_cells, int parts, Shape& s,
 // Phase 3, cursors (one part's share; the caller runs the steps in order with a barrier between
 // them). Step 1: the part's difference array becomes its counts per cell.
 template <int Dim>
-void count_cells(int part, const Shape& s, std::int64_t* counts) {
-  integrate<Dim>(counts + part * s.cells, s.extent, s.cells);
+void count_cells(int part, const Shape& s, const std::int64_t* slab, std::int64_t* counts) {
+  integrate<Dim>(counts + part * s.cells, s.extent, slab[2 * part], slab[2 * part + 1]);
 }
 
-// Step 2: the registrations in the part's range of cells, over all parts.
-void sum_cell_range(int part, int parts, std::int64_t cells, const std::int64_t* counts,
-                    std::int64_t* cell_sums) {
+// Step 2: the registrations in the part's range of cells, over all parts (within their slabs).
+void sum_cell_range(int part, int parts, std::int64_t cells, const std::int64_t* slab,
+                    const std::int64_t* counts, std::int64_t* cell_sums) {
   std::int64_t cb, ce, sum = 0;
   split_range(cells, parts, part, cb, ce);
   for (int p = 0; p < parts; ++p) {
     const std::int64_t* cnt = counts + p * cells;
-    for (std::int64_t c = cb; c < ce; ++c) sum += cnt[c];
+    const std::int64_t b = std::max(cb, slab[2 * p]), e = std::min(ce, slab[2 * p + 1]);
+    for (std::int64_t c = b; c < e; ++c) sum += cnt[c];
   }
   cell_sums[part + 1] = sum;
 }
@@ -267,20 +316,31 @@ void sum_cell_range(int part, int parts, std::int64_t cells, const std::int64_t*
 // Step 3: the cursors of the part's range of cells, a prefix sum over (cell, part) that starts
 // after the ranges before it, and the end of each outer list. Part p's cursor in a cell follows
 // those of parts < p, so every outer list is in particle order, whatever the number of threads.
-void set_cursors(int part, int parts, std::int64_t cells, const std::int64_t* cell_sums,
-                 std::int64_t* counts, std::int64_t* end) {
+// A cell outside a part's slab holds none of its registrations and gets no cursor of it: the
+// range is walked in pieces over which the same parts' slabs hold the cells.
+void set_cursors(int part, int parts, std::int64_t cells, const std::int64_t* slab,
+                 const std::int64_t* cell_sums, std::int64_t* counts, std::int64_t* end) {
   std::int64_t base = 0;
   for (int p = 0; p < part; ++p) base += cell_sums[p + 1];
   std::int64_t cb, ce;
   split_range(cells, parts, part, cb, ce);
-  for (std::int64_t c = cb; c < ce; ++c) {
+  for (std::int64_t c = cb; c < ce;) {
+    const std::int64_t c0 = c;
+    std::int64_t next = ce;
     for (int p = 0; p < parts; ++p) {
-      std::int64_t& slot = counts[p * cells + c];
-      const std::int64_t v = slot;
-      slot = base;
-      base += v;
+      if (slab[2 * p] > c0) next = std::min(next, slab[2 * p]);
+      if (slab[2 * p + 1] > c0) next = std::min(next, slab[2 * p + 1]);
     }
-    end[c] = base;
+    for (; c < next; ++c) {
+      for (int p = 0; p < parts; ++p) {
+        if (slab[2 * p] > c0 || c0 >= slab[2 * p + 1]) continue;
+        std::int64_t& slot = counts[p * cells + c];
+        const std::int64_t v = slot;
+        slot = base;
+        base += v;
+      }
+      end[c] = base;
+    }
   }
 }
 
@@ -361,13 +421,15 @@ void renumber_inner(std::int64_t cells, GridStorage& g) {
 
 template <int Dim>
 bool build_grid(const double* x, std::int64_t n, const GridLayout& layout, std::int64_t max_cells,
-                int parts, GridOrder order, GridStorage& g, double& cells_needed) {
+                int parts, const PartBounds& bounds, GridOrder order, GridStorage& g,
+                double& cells_needed) {
   static_assert(Dim >= 1 && Dim <= 3);
   Shape s = shape_of<Dim>(layout, max_cells);
   cells_needed = 0.0;
-  const std::int64_t total_regs = assign_phase<Dim>(x, n, s, parts, g);
+  const std::int64_t total_regs = assign_phase<Dim>(x, n, s, parts, bounds, g);
   if (total_regs < 0) return false;
-  if (s.geometry.compressed && !compress_phase<Dim>(n, max_cells, parts, s, g, cells_needed))
+  if (s.geometry.compressed &&
+      !compress_phase<Dim>(n, max_cells, parts, bounds, s, g, cells_needed))
     return false;
 
   const std::int64_t cells = g.cells = s.cells;
@@ -376,6 +438,7 @@ bool build_grid(const double* x, std::int64_t n, const GridLayout& layout, std::
   std::int32_t* outer = g.outer.ensure(total_regs);
   std::int64_t* pos = g.pos.ensure(n);
   std::int64_t* cell_sums = g.part_sums.data();  // reused: the per-part totals are consumed
+  const std::int64_t* slab = g.slabs.data();
   // The registration reads inner by caller's index; the cell order's inner (by new number) is
   // written after it, from the counting sort's cursors.
   g.cell_ordered = order == GridOrder::kCell ||
@@ -390,13 +453,13 @@ bool build_grid(const double* x, std::int64_t n, const GridLayout& layout, std::
 #pragma omp parallel num_threads(parts)
   {
     for (int part = thread_index(); part < parts; part += team_size())
-      count_cells<Dim>(part, s, counts);
+      count_cells<Dim>(part, s, slab, counts);
 #pragma omp barrier
     for (int part = thread_index(); part < parts; part += team_size())
-      sum_cell_range(part, parts, cells, counts, cell_sums);
+      sum_cell_range(part, parts, cells, slab, counts, cell_sums);
 #pragma omp barrier
     for (int part = thread_index(); part < parts; part += team_size())
-      set_cursors(part, parts, cells, cell_sums, counts, end);
+      set_cursors(part, parts, cells, slab, cell_sums, counts, end);
 #pragma omp barrier
     for (int part = thread_index(); part < parts; part += team_size())
       register_part<Dim>(part, parts, n, s, g, rank, counts, pos, outer);
@@ -406,10 +469,10 @@ bool build_grid(const double* x, std::int64_t n, const GridLayout& layout, std::
 }
 
 template bool build_grid<1>(const double*, std::int64_t, const GridLayout&, std::int64_t, int,
-                            GridOrder, GridStorage&, double&);
+                            const PartBounds&, GridOrder, GridStorage&, double&);
 template bool build_grid<2>(const double*, std::int64_t, const GridLayout&, std::int64_t, int,
-                            GridOrder, GridStorage&, double&);
+                            const PartBounds&, GridOrder, GridStorage&, double&);
 template bool build_grid<3>(const double*, std::int64_t, const GridLayout&, std::int64_t, int,
-                            GridOrder, GridStorage&, double&);
+                            const PartBounds&, GridOrder, GridStorage&, double&);
 
 }  // namespace bgrid::detail

@@ -29,6 +29,7 @@ struct GridStorage {
   Buffer<std::int32_t> outer;     // the outer lists, concatenated
   Buffer<std::int64_t> counts;    // per work part and cell: registrations, then cursors
   Buffer<std::int64_t> part_sums;
+  Buffer<std::int64_t> slabs;  // per work part: the first and end cell its counts can touch
   // Cell order only: the particles renumbered by inner cell (stably, so that each cell keeps
   // index order). Every per-particle array above, and the ids in the outer lists, then use the
   // new numbers; the outer lists stay sorted by the caller's index.
@@ -41,13 +42,25 @@ struct GridStorage {
   double bytes() const {
     return static_cast<double>(inner.bytes() + pos.bytes() + span.bytes() + coord.bytes() +
                                axis_map.bytes() + end.bytes() + outer.bytes() + counts.bytes() +
-                               part_sums.bytes() + perm.bytes() + rank.bytes() +
+                               part_sums.bytes() + slabs.bytes() + perm.bytes() + rank.bytes() +
                                cell_counts.bytes());
   }
 };
 
+/// Where each work part's particles lie: the bounds of their coordinates, over the split of the
+/// particles into parts that the build uses (split_range), such as the input scan's. Axis d of
+/// part p: lo[p * step + d] and hi[p * step + d]. They let each part's registration counts
+/// cover only the rows its particles reach; with lo null, every part's cover the whole grid.
+/// Bounds that do not contain a part's coordinates corrupt the grid.
+struct PartBounds {
+  const double* lo = nullptr;
+  const double* hi = nullptr;
+  int step = 0;
+};
+
 /**
- * Builds the grid of n particles x(Dim, n) for the given layout, in `parts` work parts (threads).
+ * Builds the grid of n particles x(Dim, n) for the given layout, in `parts` work parts (threads),
+ * with the parts' coordinate bounds (or none).
  *
  * With `order` kCell, or kAuto when the index order is not local in space, the particles are
  * renumbered in cell order (g.cell_ordered, g.perm, g.rank): g.inner and g.pos are indexed by the
@@ -65,7 +78,8 @@ struct GridStorage {
  */
 template <int Dim>
 bool build_grid(const double* x, std::int64_t n, const GridLayout& layout, std::int64_t max_cells,
-                int parts, GridOrder order, GridStorage& g, double& cells_needed);
+                int parts, const PartBounds& bounds, GridOrder order, GridStorage& g,
+                double& cells_needed);
 
 }  // namespace bgrid::detail
 

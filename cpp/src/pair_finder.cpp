@@ -205,10 +205,15 @@ struct PairFinder::Impl {
     GridLayout layout =
         detail::plan_layout(Dim, n, bounds, radius, automatic ? nullptr : req.data());
     const std::int64_t max_cells = detail::max_cells(n);
+    // The input scan's bounds per part: it splits the particles as the build does.
+    detail::PartBounds part_bounds;
+    part_bounds.lo = scan_results.data();
+    part_bounds.hi = scan_results.data() + Dim;
+    part_bounds.step = 2 * Dim;
     for (;;) {
       detail::choose_axis_order(Dim, X.data(), n, layout);
       double needed = 0.0;
-      if (detail::build_grid<Dim>(X.data(), n, layout, max_cells, grid_parts,
+      if (detail::build_grid<Dim>(X.data(), n, layout, max_cells, grid_parts, part_bounds,
                                   detail::GridOrder::kAuto, grid, needed))
         break;
       detail::coarsen_layout(Dim, bounds, needed, max_cells, layout);

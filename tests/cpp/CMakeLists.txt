@@ -16,7 +16,8 @@ add_executable(bgrid_cpp_tests
   input_scan_test.cpp
   concurrency_test.cpp
   order_test.cpp
-  kept_tail_test.cpp)
+  kept_tail_test.cpp
+  bounding_grid_test.cpp)
 target_include_directories(bgrid_cpp_tests PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}
   # internal headers under test (exact_radius, simd_isa, work_split, output_slots, run_grid,

@@ -95,12 +95,12 @@ void build(const PointSet& s, double scale, Grid& g) {
     bgrid::detail::choose_axis_order(dim, s.x.data(), s.n, layout);
     double needed = 0.0;
     const bool ok =
-        dim == 1 ? bgrid::detail::build_grid<1>(s.x.data(), s.n, layout, max_cells, 1,
+        dim == 1 ? bgrid::detail::build_grid<1>(s.x.data(), s.n, layout, max_cells, 1, {},
                                                 bgrid::detail::GridOrder::kIndex, g.storage, needed)
         : dim == 2
-            ? bgrid::detail::build_grid<2>(s.x.data(), s.n, layout, max_cells, 1,
+            ? bgrid::detail::build_grid<2>(s.x.data(), s.n, layout, max_cells, 1, {},
                                            bgrid::detail::GridOrder::kIndex, g.storage, needed)
-            : bgrid::detail::build_grid<3>(s.x.data(), s.n, layout, max_cells, 1,
+            : bgrid::detail::build_grid<3>(s.x.data(), s.n, layout, max_cells, 1, {},
                                            bgrid::detail::GridOrder::kIndex, g.storage, needed);
     if (ok) break;
     bgrid::detail::coarsen_layout(dim, b, needed, max_cells, layout);
