@@ -47,17 +47,6 @@ struct GridStorage {
   }
 };
 
-/// Where each work part's particles lie: the bounds of their coordinates, over the split of the
-/// particles into parts that the build uses (split_range), such as the input scan's. Axis d of
-/// part p: lo[p * step + d] and hi[p * step + d]. They let each part's registration counts
-/// cover only the rows its particles reach; with lo null, every part's cover the whole grid.
-/// Bounds that do not contain a part's coordinates corrupt the grid.
-struct PartBounds {
-  const double* lo = nullptr;
-  const double* hi = nullptr;
-  int step = 0;
-};
-
 /**
  * Builds the grid of n particles x(Dim, n) for the given layout, in `parts` work parts (threads),
  * with the parts' coordinate bounds (or none).

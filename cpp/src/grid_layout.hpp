@@ -44,6 +44,17 @@ struct Bounds {
   bool increasing = false;  ///< 1-D: x[j - 1] <= x[j] for every j (the scan finds it)
 };
 
+/// Where each work part's particles lie: the bounds of their coordinates, over the split of the
+/// particles into parts that a grid's build uses (split_range), such as the input scan's. Axis d
+/// of part p: lo[p * step + d] and hi[p * step + d]. They let each part's counts per cell cover
+/// only the rows its particles reach; with lo null, every part's cover the whole grid. Bounds
+/// that do not contain a part's coordinates corrupt the grid.
+struct PartBounds {
+  const double* lo = nullptr;
+  const double* hi = nullptr;
+  int step = 0;
+};
+
 /**
  * The reach R' by which inner cells are widened: the largest support radius R, enlarged so that
  * rounding can never hide a pair.

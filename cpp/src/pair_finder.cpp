@@ -155,6 +155,17 @@ struct PairFinder::Impl {
     return Status::kOk;
   }
 
+  // The bounds of each part of the last scan_coordinates, which splits the particles into parts
+  // as the grids' builds do (the same count of parts, from the same threads and n).
+  template <int Dim>
+  detail::PartBounds scanned_parts() const {
+    detail::PartBounds b;
+    b.lo = scan_results.data();
+    b.hi = scan_results.data() + Dim;
+    b.step = 2 * Dim;
+    return b;
+  }
+
   // Checks the smoothing lengths; finds the largest and whether they are all equal.
   Status scan_smoothing_lengths(const Particles& p, double& hmax, bool& uniform) {
     const auto describe = [](double v) -> const char* {
@@ -205,11 +216,7 @@ struct PairFinder::Impl {
     GridLayout layout =
         detail::plan_layout(Dim, n, bounds, radius, automatic ? nullptr : req.data());
     const std::int64_t max_cells = detail::max_cells(n);
-    // The input scan's bounds per part: it splits the particles as the build does.
-    detail::PartBounds part_bounds;
-    part_bounds.lo = scan_results.data();
-    part_bounds.hi = scan_results.data() + Dim;
-    part_bounds.step = 2 * Dim;
+    const detail::PartBounds part_bounds = scanned_parts<Dim>();
     for (;;) {
       detail::choose_axis_order(Dim, X.data(), n, layout);
       double needed = 0.0;
@@ -283,7 +290,8 @@ struct PairFinder::Impl {
   SearchInput prepare_runs(const Particles& p, double scale, bool uniform, int parts,
                            const Bounds& bounds, bool local) {
     const std::int64_t n = p.n;
-    detail::build_run_grid<Dim>(p.x, uniform ? nullptr : p.h, n, bounds, parts, local, runs);
+    detail::build_run_grid<Dim>(p.x, uniform ? nullptr : p.h, n, bounds, scanned_parts<Dim>(),
+                                parts, local, runs);
     for (int d = 0; d < Dim; ++d) used[d] = runs.n[d];
     SearchInput in;
     for (int d = 0; d < Dim; ++d) in.axis[d] = runs.xs.data() + static_cast<std::size_t>(d) * n;

@@ -128,34 +128,72 @@ void cursors_from_counts(std::int32_t* counts, std::int64_t groups, int parts,
   first[groups] = cursors_of_groups(counts, groups, parts, 0, groups, 0, first);
 }
 
+// The slab of one part of a one-pass sort: the cells its particles can be in, whole rows of the
+// slowest axis, from its coordinate bounds (cell_of is monotone); the whole grid without them.
+template <int Dim>
+void part_slab(const CellMap<Dim>& map, std::int64_t cells, const PartBounds& bounds, int part,
+               std::int64_t* slab) {
+  slab[0] = 0;
+  slab[1] = cells;
+  if (bounds.lo == nullptr) return;
+  constexpr int d = Dim - 1;
+  const double lo = bounds.lo[part * bounds.step + d], hi = bounds.hi[part * bounds.step + d];
+  const std::int64_t first = cell_of(lo, map.lo[d], map.inv[d], map.last[d]) + 1;
+  const std::int64_t last = cell_of(hi, map.lo[d], map.inv[d], map.last[d]) + 1;
+  slab[0] = first * map.stride[d];
+  slab[1] = (last + 1) * map.stride[d];
+}
+
 // cursors_from_counts over all cells by a team of `team` threads, called by each of them
 // (`part`: its number): each thread sets the cursors of its own range of cells, after the sum of
-// the ranges before it (range_sums: team values, shared). Where the numbering follows space,
-// each thread's range holds most of its own particles, so that their cursors stay in its cache.
+// the ranges before it (range_sums: team values, shared). Part p's counts are read, and its
+// cursors set, only within its slab (slab[2p], slab[2p + 1]): no particle of it is elsewhere.
+// Where the numbering follows space, each thread's range holds most of its own particles, so
+// that their cursors stay in its cache, and the other parts' slabs barely reach into it.
 void cursors_in_parallel(std::int32_t* counts, std::int64_t cells, int team, int part,
-                         std::int64_t* range_sums, std::int64_t* first) {
+                         const std::int64_t* slab, std::int64_t* range_sums, std::int64_t* first) {
   std::int64_t c0, c1;
   split_range(cells, team, part, c0, c1);
   std::int64_t sum = 0;
   for (int p = 0; p < team; ++p) {
     const std::int32_t* cnt = counts + static_cast<std::size_t>(p) * cells;
-    for (std::int64_t c = c0; c < c1; ++c) sum += cnt[c];
+    const std::int64_t b = std::max(c0, slab[2 * p]), e = std::min(c1, slab[2 * p + 1]);
+    for (std::int64_t c = b; c < e; ++c) sum += cnt[c];
   }
   range_sums[part] = sum;
 #pragma omp barrier
   std::int64_t at = 0;
   for (int q = 0; q < part; ++q) at += range_sums[q];
-  at = cursors_of_groups(counts, cells, team, c0, c1, at, first);
+  // In pieces over which the same parts' slabs hold the cells.
+  for (std::int64_t c = c0; c < c1;) {
+    const std::int64_t piece = c;
+    std::int64_t next = c1;
+    for (int p = 0; p < team; ++p) {
+      if (slab[2 * p] > piece) next = std::min(next, slab[2 * p]);
+      if (slab[2 * p + 1] > piece) next = std::min(next, slab[2 * p + 1]);
+    }
+    for (; c < next; ++c) {
+      first[c] = at;
+      for (int p = 0; p < team; ++p) {
+        if (slab[2 * p] > piece || piece >= slab[2 * p + 1]) continue;
+        std::int32_t& v = counts[static_cast<std::size_t>(p) * cells + c];
+        const std::int32_t here = v;
+        v = static_cast<std::int32_t>(at);
+        at += here;
+      }
+    }
+  }
   if (part == team - 1) first[cells] = at;
 #pragma omp barrier
 }
 
 // One counting sort by cell, `parts` threads each counting its own range of particles: where
-// the numbering follows space, each thread's counts, cursors and copies stream through memory.
+// the numbering follows space, each thread's counts, cursors and copies stream through memory,
+// and with the parts' bounds each thread's counts cover only the rows its particles are in.
 // Notes in g.in_place whether every particle kept its number.
 template <int Dim>
 void sort_in_one_pass(const double* x, const double* h, std::int64_t n, const CellMap<Dim>& map,
-                      int parts, RunGrid& g) {
+                      int parts, const PartBounds& bounds, RunGrid& g) {
   const std::int64_t cells = g.cells;
   std::int32_t* cell = g.cell.ensure(n);
   std::int32_t* sorted_cell = g.sorted_cell.ensure(n);
@@ -165,6 +203,7 @@ void sort_in_one_pass(const double* x, const double* h, std::int64_t n, const Ce
   double* xs = g.xs.ensure(static_cast<std::size_t>(n) * Dim);
   double* hs = h != nullptr ? g.hs.ensure(n) : nullptr;
   std::int64_t* range_sums = g.part_sums.ensure(static_cast<std::size_t>(parts));
+  std::int64_t* slab = g.slabs.ensure(static_cast<std::size_t>(2 * parts));
   int moved = 0;
 
 #pragma omp parallel num_threads(parts) reduction(| : moved)
@@ -174,10 +213,14 @@ void sort_in_one_pass(const double* x, const double* h, std::int64_t n, const Ce
     std::int64_t j0, j1;
     split_range(n, team, part, j0, j1);
     std::int32_t* mine = counts + static_cast<std::size_t>(part) * cells;
-    std::memset(mine, 0, sizeof(std::int32_t) * cells);
+    // The bounds hold for the split into `parts`, not a smaller team's.
+    part_slab<Dim>(map, cells, team == parts ? bounds : PartBounds{}, part, slab + 2 * part);
+    std::memset(
+        mine + slab[2 * part], 0,
+        sizeof(std::int32_t) * static_cast<std::size_t>(slab[2 * part + 1] - slab[2 * part]));
     map.count(x, j0, j1, 0, cell, mine);
 #pragma omp barrier
-    cursors_in_parallel(counts, cells, team, part, range_sums, start);
+    cursors_in_parallel(counts, cells, team, part, slab, range_sums, start);
     for (std::int64_t j = j0; j < j1; ++j) {
       const std::int32_t c = cell[j];
       const std::int32_t k = mine[c]++;
@@ -285,10 +328,10 @@ void sort_in_two_passes(const double* x, const double* h, std::int64_t n, const 
 
 template <int Dim>
 void build_run_grid(const double* x, const double* h, std::int64_t n, const Bounds& bounds,
-                    int parts, bool local, RunGrid& g) {
+                    const PartBounds& part_bounds, int parts, bool local, RunGrid& g) {
   const CellMap<Dim> map(bounds, g);
   if (local) {
-    sort_in_one_pass<Dim>(x, h, n, map, parts, g);
+    sort_in_one_pass<Dim>(x, h, n, map, parts, part_bounds, g);
   } else if (h != nullptr) {
     sort_in_two_passes<Dim, true>(x, h, n, map, parts, g);
   } else {
@@ -299,11 +342,11 @@ void build_run_grid(const double* x, const double* h, std::int64_t n, const Boun
 template bool index_order_is_local<1>(const double*, std::int64_t, const Bounds&, const RunGrid&);
 template bool index_order_is_local<2>(const double*, std::int64_t, const Bounds&, const RunGrid&);
 template bool index_order_is_local<3>(const double*, std::int64_t, const Bounds&, const RunGrid&);
-template void build_run_grid<1>(const double*, const double*, std::int64_t, const Bounds&, int,
-                                bool, RunGrid&);
-template void build_run_grid<2>(const double*, const double*, std::int64_t, const Bounds&, int,
-                                bool, RunGrid&);
-template void build_run_grid<3>(const double*, const double*, std::int64_t, const Bounds&, int,
-                                bool, RunGrid&);
+template void build_run_grid<1>(const double*, const double*, std::int64_t, const Bounds&,
+                                const PartBounds&, int, bool, RunGrid&);
+template void build_run_grid<2>(const double*, const double*, std::int64_t, const Bounds&,
+                                const PartBounds&, int, bool, RunGrid&);
+template void build_run_grid<3>(const double*, const double*, std::int64_t, const Bounds&,
+                                const PartBounds&, int, bool, RunGrid&);
 
 }  // namespace bgrid::detail

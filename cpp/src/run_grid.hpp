@@ -35,6 +35,8 @@ struct RunGrid {
   Buffer<std::int64_t> bucket_start;            // the two-pass sort's first record per bucket
   Buffer<double> records;                       // the two-pass sort's particles, by bucket
   Buffer<std::int64_t> part_sums;               // the one-pass sort's per-thread sums
+  Buffer<std::int64_t> slabs;                   // the one-pass sort's per part: the first and
+                                                // end cell its counts cover
   Buffer<std::int32_t> perm;                    // new number -> caller's index
   bool in_place = false;                        // perm is known to be the identity
   Buffer<double> xs;                            // Dim * n: axis d of new number a at xs[d * n + a]
@@ -43,7 +45,7 @@ struct RunGrid {
   double bytes() const {
     return static_cast<double>(cell.bytes() + sorted_cell.bytes() + start.bytes() + counts.bytes() +
                                bucket_start.bytes() + records.bytes() + part_sums.bytes() +
-                               perm.bytes() + xs.bytes() + hs.bytes());
+                               slabs.bytes() + perm.bytes() + xs.bytes() + hs.bytes());
   }
 };
 
@@ -70,6 +72,8 @@ bool index_order_is_local(const double* x, std::int64_t n, const Bounds& bounds,
  * caller's numbering follows space (`local`: index_order_is_local) this is one counting sort by
  * cell; otherwise two, by buckets of cells and then by cell within each, so that neither reads
  * or writes at random in arrays larger than the caches. The result is the same either way.
+ * `part_bounds` (or none) are where each of the `parts` parts' particles lie; the one-pass
+ * sort's counts of each part then cover only the rows of cells they are in.
  * g.in_place tells whether the one-pass sort left every particle where it was (then perm is the
  * identity); after the two-pass sort it is false.
  *
@@ -77,7 +81,7 @@ bool index_order_is_local(const double* x, std::int64_t n, const Bounds& bounds,
  */
 template <int Dim>
 void build_run_grid(const double* x, const double* h, std::int64_t n, const Bounds& bounds,
-                    int parts, bool local, RunGrid& g);
+                    const PartBounds& part_bounds, int parts, bool local, RunGrid& g);
 
 }  // namespace bgrid::detail
 

@@ -17,35 +17,14 @@
 #include "bounding_grid.hpp"
 #include "exact_radius.hpp"
 #include "grid_layout.hpp"
-#include "parallel.hpp"
 #include "support/pair_list.hpp"
+#include "support/part_bounds.hpp"
 
 namespace {
 
 using bgrid::detail::GridOrder;
 using bgrid::detail::GridStorage;
 using bgrid_test::PointSet;
-
-// Each part's bounds over the split of the particles that the build uses, as the input scan
-// computes them: lo and hi of part p at [p * 2 * dim] and [p * 2 * dim + dim].
-std::vector<double> part_bounds(const PointSet& s, int parts) {
-  const int dim = s.dim;
-  std::vector<double> b(static_cast<std::size_t>(parts) * 2 * dim);
-  for (int p = 0; p < parts; ++p) {
-    std::int64_t j0, j1;
-    bgrid::detail::split_range(s.n, parts, p, j0, j1);
-    for (int d = 0; d < dim; ++d) {
-      double lo = s.x[static_cast<std::size_t>(j0) * dim + d], hi = lo;
-      for (std::int64_t j = j0; j < j1; ++j) {
-        lo = std::min(lo, s.x[static_cast<std::size_t>(j) * dim + d]);
-        hi = std::max(hi, s.x[static_cast<std::size_t>(j) * dim + d]);
-      }
-      b[static_cast<std::size_t>(p) * 2 * dim + d] = lo;
-      b[static_cast<std::size_t>(p) * 2 * dim + dim + d] = hi;
-    }
-  }
-  return b;
-}
 
 // The grid of s (support radius 2 hmax) in `parts` parts, with the parts' bounds or without,
 // coarsened as the finder coarsens until the build accepts the layout.
@@ -64,13 +43,9 @@ void build(const PointSet& s, int parts, bool with_bounds, GridOrder order, Grid
   const double radius = bgrid::detail::support_radius(2.0, hmax);
   bgrid::detail::GridLayout layout = bgrid::detail::plan_layout(dim, s.n, b, radius, nullptr);
   const std::int64_t max_cells = bgrid::detail::max_cells(s.n);
-  const std::vector<double> pb = part_bounds(s, parts);
-  bgrid::detail::PartBounds bounds;
-  if (with_bounds) {
-    bounds.lo = pb.data();
-    bounds.hi = pb.data() + dim;
-    bounds.step = 2 * dim;
-  }
+  const std::vector<double> pb = bgrid_test::part_bounds(s, parts);
+  const bgrid::detail::PartBounds bounds =
+      with_bounds ? bgrid_test::view_of(pb, dim) : bgrid::detail::PartBounds{};
   for (;;) {
     bgrid::detail::choose_axis_order(dim, s.x.data(), s.n, layout);
     double needed = 0.0;

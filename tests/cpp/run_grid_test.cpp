@@ -1,7 +1,8 @@
 // The run grid's sort (run_grid.hpp) against a stable sort of the particles by cell: the same
 // permutation, cells, cell starts and copies of x and h, bit for bit, in one work part or
 // several, for numberings that follow space (the one-pass counting sort) and numberings that do
-// not (the two-pass sort by buckets of cells).
+// not (the two-pass sort by buckets of cells). The one-pass sort, given each part's bounds,
+// writes each part's counts only in the rows of cells its particles are in.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 
 #include "run_grid.hpp"
 #include "support/pair_list.hpp"
+#include "support/part_bounds.hpp"
 
 namespace {
 
@@ -33,12 +35,40 @@ Bounds bounds_of(const PointSet& s) {
   return b;
 }
 
+// The sort the finder chooses (one pass where the numbering follows space, two otherwise),
+// with each part's bounds as the finder passes them; returns whether it was the one pass.
 template <int Dim>
-void build(const PointSet& s, const Bounds& b, int parts, RunGrid& g) {
-  // The sort the finder chooses: one pass where the numbering follows space, two otherwise.
+bool build(const PointSet& s, const Bounds& b, int parts, RunGrid& g) {
   const bool local = bgrid::detail::index_order_is_local<Dim>(s.x.data(), s.n, b, g);
+  const std::vector<double> pb = bgrid_test::part_bounds(s, parts);
   bgrid::detail::build_run_grid<Dim>(s.x.data(), s.h.size() > 1 ? s.h.data() : nullptr, s.n, b,
-                                     parts, local, g);
+                                     bgrid_test::view_of(pb, Dim), parts, local, g);
+  return local;
+}
+
+// The one-pass sort writes no count outside each part's slab: with the counts set to a mark,
+// the same sort again leaves the mark everywhere else.
+template <int Dim>
+void expect_counts_within_slabs(const PointSet& s, const Bounds& b, int parts, RunGrid& g) {
+  constexpr std::int32_t kMark = 0x5a5a5a5a;
+  std::int32_t* counts = g.counts.data();
+  const std::size_t room = g.counts.bytes() / sizeof(std::int32_t);
+  std::fill(counts, counts + room, kMark);
+  ASSERT_TRUE(build<Dim>(s, b, parts, g));
+  const std::int64_t* slab = g.slabs.data();
+  std::int64_t touched = 0;
+  for (int p = 0; p < parts; ++p) {
+    ASSERT_LE(0, slab[2 * p]);
+    ASSERT_LE(slab[2 * p], slab[2 * p + 1]);
+    ASSERT_LE(slab[2 * p + 1], g.cells);
+    for (std::int64_t c = 0; c < g.cells; ++c) {
+      if (c >= slab[2 * p] && c < slab[2 * p + 1]) continue;
+      touched += counts[p * g.cells + c] != kMark ? 1 : 0;
+    }
+  }
+  for (std::size_t k = static_cast<std::size_t>(parts * g.cells); k < room; ++k)
+    touched += counts[k] != kMark ? 1 : 0;
+  EXPECT_EQ(touched, 0) << "counts written outside the slabs";
 }
 
 std::uint64_t bits(double v) {
@@ -54,7 +84,7 @@ void check(const PointSet& s, double reach, int parts, const std::string& what) 
   const Bounds b = bounds_of(s);
   RunGrid g;
   ASSERT_TRUE(bgrid::detail::plan_run_grid(Dim, b, reach, std::int64_t{1} << 30, g));
-  build<Dim>(s, b, parts, g);
+  if (build<Dim>(s, b, parts, g)) expect_counts_within_slabs<Dim>(s, b, parts, g);
   // The oracle: each particle's cell by the grid's mapping, then a stable sort by cell.
   std::vector<std::int32_t> cell(s.n);
   for (int j = 0; j < s.n; ++j) {
@@ -125,7 +155,7 @@ TEST(RunGrid, InPlaceOnlyWhenNoParticleMoves) {
     SCOPED_TRACE(std::to_string(parts) + " part(s)");
     RunGrid g;
     ASSERT_TRUE(bgrid::detail::plan_run_grid(1, b, 0.25, std::int64_t{1} << 30, g));
-    bgrid::detail::build_run_grid<1>(s.x.data(), nullptr, s.n, b, parts, true, g);
+    bgrid::detail::build_run_grid<1>(s.x.data(), nullptr, s.n, b, {}, parts, true, g);
     EXPECT_TRUE(g.in_place);
     // Two neighbours with different x in one cell, near the middle.
     const double inv = g.n[0] / (b.hi[0] - b.lo[0]);
@@ -136,15 +166,15 @@ TEST(RunGrid, InPlaceOnlyWhenNoParticleMoves) {
     while (!(s.x[k] < s.x[k + 1] && cell(s.x[k]) == cell(s.x[k + 1]))) ++k;
     PointSet t = s;
     std::swap(t.x[k], t.x[k + 1]);
-    bgrid::detail::build_run_grid<1>(t.x.data(), nullptr, t.n, b, parts, true, g);
+    bgrid::detail::build_run_grid<1>(t.x.data(), nullptr, t.n, b, {}, parts, true, g);
     EXPECT_TRUE(g.in_place) << "swapped within a cell";
     for (const int at : {0, 14999, 29900}) {
       t = s;
       std::swap(t.x[at], t.x[at + 99]);
-      bgrid::detail::build_run_grid<1>(t.x.data(), nullptr, t.n, b, parts, true, g);
+      bgrid::detail::build_run_grid<1>(t.x.data(), nullptr, t.n, b, {}, parts, true, g);
       EXPECT_FALSE(g.in_place) << "swapped at " << at;
     }
-    bgrid::detail::build_run_grid<1>(s.x.data(), nullptr, s.n, b, parts, false, g);
+    bgrid::detail::build_run_grid<1>(s.x.data(), nullptr, s.n, b, {}, parts, false, g);
     EXPECT_FALSE(g.in_place) << "two passes";
   }
 }

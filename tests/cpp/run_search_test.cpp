@@ -71,7 +71,7 @@ void check(const Line& s, const std::string& what) {
   RunGrid g;
   ASSERT_TRUE(bgrid::detail::plan_run_grid(
       1, b, bgrid::detail::conservative_reach(radius, b.max_abs), std::int64_t{1} << 30, g));
-  bgrid::detail::build_run_grid<1>(s.x.data(), nullptr, n, b, 1, true, g);
+  bgrid::detail::build_run_grid<1>(s.x.data(), nullptr, n, b, {}, 1, true, g);
   ASSERT_TRUE(g.in_place) << "the sweep needs the particles where they are";
   SearchInput in;
   in.axis[0] = g.xs.data();
