@@ -113,6 +113,8 @@ inline const int* sort_row_generic(int* row, int len) {
 }
 
 #if BGRID_X86_SIMD
+// The vector sorts leave the sorted row in `local` (whole registers: room for 32) and not in the
+// row; the generic sort sorts the row in place and returns it.
 BGRID_TARGET_AVX2 inline const int* sort_row_avx2(int* row, int len, int* local) {
   if (len > 8) return sort_row_generic(row, len);
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
@@ -127,8 +129,7 @@ BGRID_TARGET_AVX2 inline const int* sort_row_avx2(int* row, int len, int* local)
     // The upper lane of each pair takes the larger value: lanes 1, 3, .. or 2, 4, ...
     v = (r & 1) != 0 ? _mm256_blend_epi32(lo, hi, 0x54) : _mm256_blend_epi32(lo, hi, 0xAA);
   }
-  _mm256_maskstore_epi32(row, live, v);
-  _mm256_store_si256(reinterpret_cast<__m256i*>(local), v);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(local), v);
   return local;
 }
 
@@ -160,10 +161,8 @@ BGRID_TARGET_AVX512 inline const int* sort_row32_avx512(int* row, int len, int* 
     b = _mm512_mask_max_epi32(_mm512_maskz_min_epi32(0xFFFF, b, wb), max_b, b, wb);
     a = na;
   }
-  _mm512_storeu_si512(row, a);
-  _mm512_mask_storeu_epi32(row + 16, live, b);
-  _mm512_store_si512(local, a);
-  _mm512_store_si512(local + 16, b);
+  _mm512_storeu_si512(local, a);
+  _mm512_storeu_si512(local + 16, b);
   return local;
 }
 
@@ -181,17 +180,14 @@ BGRID_TARGET_AVX512 inline const int* sort_row_avx512(int* row, int len, int* lo
     const __m512i w = _mm512_maskz_permutexvar_epi32(0xFFFF, o ? odd : even, v);
     v = _mm512_mask_max_epi32(_mm512_maskz_min_epi32(0xFFFF, v, w), o ? 0x5554 : 0xAAAA, v, w);
   }
-  _mm512_mask_storeu_epi32(row, live, v);
-  _mm512_store_si512(local, v);
+  _mm512_storeu_si512(local, v);
   return local;
 }
 
 #endif
 
-// Sorts a row in place and returns where to read the sorted values: a vector-sorted row also
-// leaves them in `local` (64-byte aligned, room for 32), stored whole. Reading them back from the
-// row would stall: a load cannot take its value from an earlier masked store still in flight,
-// and waits for it to reach the cache.
+// Sorts a row and returns where to read the sorted values: in `local` (room for 32) from the
+// vector sorts, in the row itself from the generic one.
 template <Isa I>
 inline const int* sort_row(int* row, int len, int* local) {
 #if BGRID_X86_SIMD
@@ -201,6 +197,49 @@ inline const int* sort_row(int* row, int len, int* local) {
   (void)local;
   return sort_row_generic(row, len);
 }
+
+// Consecutive rows of pair_j sorted, and written back through a stage: the vector sorts store
+// whole registers into it, and it is copied into pair_j a few thousand partners at a time,
+// behind the rows still to be read. Stored straight into the row with a masked store, a sorted
+// row made the next row's masked load wait for that store to reach the cache (their registers'
+// footprints overlap): a fifth of the pairs-only row pass on the shuffled cluster.
+class SortedRows {
+ public:
+  /// Rows from position `at` of pair_j on.
+  SortedRows(int* pair_j, std::int64_t at) : pair_j_(pair_j), base_(at) {}
+  SortedRows(const SortedRows&) = delete;
+  SortedRows& operator=(const SortedRows&) = delete;
+  ~SortedRows() { flush(); }
+
+  /// Sorts the next row, [s, s + len) of pair_j; returns where its values can be read until
+  /// the next call.
+  template <Isa I>
+  const int* sort(std::int64_t s, int len) {
+    int* row = pair_j_ + s;
+    const int* sorted = sort_row<I>(row, len, stage_ + filled_);
+    if (sorted == row) {
+      // Sorted in place: the stage holds the rows before it.
+      flush();
+      base_ = s + len;
+      return row;
+    }
+    filled_ += len;
+    if (filled_ >= kFlushAt) flush();  // the values stay in the stage until the next sort
+    return sorted;
+  }
+
+ private:
+  void flush() {
+    std::memcpy(pair_j_ + base_, stage_, sizeof(int) * static_cast<std::size_t>(filled_));
+    base_ += filled_;
+    filled_ = 0;
+  }
+  static constexpr int kFlushAt = 2048;
+  int* pair_j_;
+  std::int64_t base_;
+  int filled_ = 0;
+  alignas(64) int stage_[kFlushAt + 32];
+};
 
 // The first row of part t of `team` parts: the rows are split at about equal pair counts.
 inline std::int64_t first_row(const std::int32_t* row_start, std::int64_t n, int team, int t) {
@@ -239,7 +278,7 @@ inline void fill_range(const double* x, const double* h, double h0, std::int64_t
     b.m = 0;
   };
   const int* pj = out.pair_j;
-  alignas(64) int local[32];
+  SortedRows rows(out.pair_j, row_start[r0]);
   for (std::int64_t i = r0; i < r1; ++i) {
     if (i + kAheadRows < r1) {
       for (std::int32_t q = row_start[i + kAheadRows]; q < row_start[i + kAheadRows + 1]; ++q) {
@@ -252,7 +291,7 @@ inline void fill_range(const double* x, const double* h, double h0, std::int64_t
     double xi[Dim];
     for (int d = 0; d < Dim; ++d) xi[d] = x[i * Dim + d];
     const double hi = kUniform ? 0.0 : h[i];
-    const int* sorted = sort_row<I>(out.pair_j + s, e - s, local);
+    const int* sorted = rows.template sort<I>(s, e - s);
     for (std::int32_t q = 0; q < e - s; ++q) {
       if (b.m == kBatch) flush();
       const std::int64_t j = sorted[q] - 1;
@@ -336,8 +375,39 @@ void fill_values(const double* x, const double* h, double h0, std::int64_t n,
   }
 }
 
+// Pairs only: rows [r0, r1) sorted, with the vector sorts of fill_range (a scalar insertion sort
+// of random partners mispredicts at about every other step), and their pair_i written.
+template <Isa I>
+inline void sort_range(std::int64_t r0, std::int64_t r1, const std::int32_t* row_start,
+                       const SearchOutput& out) {
+  SortedRows rows(out.pair_j, row_start[r0]);
+  for (std::int64_t i = r0; i < r1; ++i) {
+    const std::int32_t s = row_start[i], e = row_start[i + 1];
+    rows.template sort<I>(s, e - s);
+    std::fill(out.pair_i + s, out.pair_i + e, static_cast<int>(i + 1));
+  }
+}
+
+BGRID_FLATTEN void sort_generic(std::int64_t r0, std::int64_t r1, const std::int32_t* row_start,
+                                const SearchOutput& out) {
+  sort_range<Isa::kGeneric>(r0, r1, row_start, out);
+}
+#if BGRID_X86_SIMD
+BGRID_FLATTEN BGRID_TARGET_AVX2 void sort_avx2(std::int64_t r0, std::int64_t r1,
+                                               const std::int32_t* row_start,
+                                               const SearchOutput& out) {
+  sort_range<Isa::kAvx2>(r0, r1, row_start, out);
+}
+BGRID_FLATTEN BGRID_TARGET_AVX512 void sort_avx512(std::int64_t r0, std::int64_t r1,
+                                                   const std::int32_t* row_start,
+                                                   const SearchOutput& out) {
+  sort_range<Isa::kAvx512>(r0, r1, row_start, out);
+}
+#endif
+
 // Pairs only: the rows sorted and pair_i written, in chunks as fill_kernel's.
 void fill_pairs(std::int64_t n, const std::int32_t* row_start, int parts, const SearchOutput& out) {
+  const Isa isa = active_isa();
   std::atomic<int> next_chunk{0};
 #pragma omp parallel num_threads(parts)
   {
@@ -345,11 +415,13 @@ void fill_pairs(std::int64_t n, const std::int32_t* row_start, int parts, const 
     for_each_chunk(next_chunk, chunks, [&](int c) {
       const std::int64_t r0 = first_row(row_start, n, chunks, c);
       const std::int64_t r1 = first_row(row_start, n, chunks, c + 1);
-      for (std::int64_t i = r0; i < r1; ++i) {
-        const std::int32_t s = row_start[i], e = row_start[i + 1];
-        sort_row_generic(out.pair_j + s, e - s);
-        std::fill(out.pair_i + s, out.pair_i + e, static_cast<int>(i + 1));
-      }
+#if BGRID_X86_SIMD
+      if (isa == Isa::kAvx512) return sort_avx512(r0, r1, row_start, out);
+      if (isa == Isa::kAvx2) return sort_avx2(r0, r1, row_start, out);
+#else
+      (void)isa;
+#endif
+      sort_generic(r0, r1, row_start, out);
     });
   }
 }

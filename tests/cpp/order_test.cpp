@@ -350,8 +350,9 @@ PointSet with_h_each(PointSet s, unsigned seed) {
 // ---- The cases ----------------------------------------------------------------------------------
 
 // One set, one kernel: the canonical run against the brute force (all of it, or a sample for
-// large sets), the canonical run on 2 threads equal to that on 1, and the any order on 1 and 2
-// threads, with kernel values and in pairs-only mode, against the canonical run.
+// large sets), the canonical run on 2 threads and in pairs-only mode equal to that on 1, and the
+// any order on 1 and 2 threads, with kernel values and in pairs-only mode, against the canonical
+// run.
 void check_set(const PointSet& s, int skf, const std::string& what, int oracle_samples = 0) {
   SCOPED_TRACE(what + ", skf " + std::to_string(skf) + ", n " + std::to_string(s.n) + ", nh " +
                std::to_string(s.h.size()));
@@ -370,6 +371,9 @@ void check_set(const PointSet& s, int skf, const std::string& what, int oracle_s
       << "the canonical list on 2 threads differs from that on 1";
   for (int threads : {1, 2}) {
     const std::string t = ", " + std::to_string(threads) + " thread(s)";
+    const Result p = run(finder, s, skf, {Order::kCanonical, threads, true}, capacity);
+    EXPECT_TRUE(p.niac == c1.niac && p.pi == c1.pi && p.pj == c1.pj && p.countiac == c1.countiac)
+        << "the canonical list in pairs-only mode differs from that with kernel values" << t;
     expect_same_set(s, c1, run(finder, s, skf, {Order::kAny, threads, false}, capacity),
                     "any order" + t);
     expect_same_set(s, c1, run(finder, s, skf, {Order::kAny, threads, true}, capacity),
