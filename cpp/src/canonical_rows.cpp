@@ -95,8 +95,8 @@ namespace {
 // the rows of 17 to 32 of the shuffled cluster took an eighth). Longer rows (a dense clump) are
 // sorted by insertion, or by std::sort when long.
 constexpr int kInsertionSortMax = 32;
-// The partners' coordinates are prefetched this many rows ahead.
-constexpr std::int64_t kAheadRows = 16;
+// The partners' coordinates are prefetched this many pairs ahead.
+constexpr std::int32_t kFillAhead = 64;
 
 inline const int* sort_row_generic(int* row, int len) {
   if (len > kInsertionSortMax) {
@@ -279,20 +279,21 @@ inline void fill_range(const double* x, const double* h, double h0, std::int64_t
   };
   const int* pj = out.pair_j;
   SortedRows rows(out.pair_j, row_start[r0]);
+  // The partners' coordinates are prefetched kFillAhead pairs ahead, one per pair, from the
+  // rows not sorted yet (the same partners).
+  const std::int32_t ahead_end = row_start[r1] - kFillAhead;
   for (std::int64_t i = r0; i < r1; ++i) {
-    if (i + kAheadRows < r1) {
-      for (std::int32_t q = row_start[i + kAheadRows]; q < row_start[i + kAheadRows + 1]; ++q) {
-        const std::int64_t j = pj[q] - 1;
-        __builtin_prefetch(x + j * Dim);
-        if constexpr (!kUniform) __builtin_prefetch(h + j);
-      }
-    }
     const std::int32_t s = row_start[i], e = row_start[i + 1];
     double xi[Dim];
     for (int d = 0; d < Dim; ++d) xi[d] = x[i * Dim + d];
     const double hi = kUniform ? 0.0 : h[i];
     const int* sorted = rows.template sort<I>(s, e - s);
     for (std::int32_t q = 0; q < e - s; ++q) {
+      if (s + q < ahead_end) {
+        const std::int64_t ja = pj[s + q + kFillAhead] - 1;
+        __builtin_prefetch(x + ja * Dim);
+        if constexpr (!kUniform) __builtin_prefetch(h + ja);
+      }
       if (b.m == kBatch) flush();
       const std::int64_t j = sorted[q] - 1;
       const int m = b.m;
