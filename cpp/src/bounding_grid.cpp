@@ -325,15 +325,10 @@ void set_cursors(int part, int parts, std::int64_t cells, const std::int64_t* sl
   std::int64_t cb, ce;
   split_range(cells, parts, part, cb, ce);
   for (std::int64_t c = cb; c < ce;) {
-    const std::int64_t c0 = c;
-    std::int64_t next = ce;
-    for (int p = 0; p < parts; ++p) {
-      if (slab[2 * p] > c0) next = std::min(next, slab[2 * p]);
-      if (slab[2 * p + 1] > c0) next = std::min(next, slab[2 * p + 1]);
-    }
+    const std::int64_t piece = c, next = slab_piece_end(c, ce, slab, parts);
     for (; c < next; ++c) {
       for (int p = 0; p < parts; ++p) {
-        if (slab[2 * p] > c0 || c0 >= slab[2 * p + 1]) continue;
+        if (!in_slab(slab, p, piece)) continue;
         std::int64_t& slot = counts[p * cells + c];
         const std::int64_t v = slot;
         slot = base;

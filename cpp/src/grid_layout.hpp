@@ -55,6 +55,22 @@ struct PartBounds {
   int step = 0;
 };
 
+/// Cells [c, end) walked against per-part slabs (part p's cells are [slab[2p], slab[2p + 1])):
+/// the end of the piece from c within which each of the `parts` slabs holds every cell or none.
+inline std::int64_t slab_piece_end(std::int64_t c, std::int64_t end, const std::int64_t* slab,
+                                   int parts) {
+  for (int p = 0; p < parts; ++p) {
+    if (slab[2 * p] > c && slab[2 * p] < end) end = slab[2 * p];
+    if (slab[2 * p + 1] > c && slab[2 * p + 1] < end) end = slab[2 * p + 1];
+  }
+  return end;
+}
+
+/// Whether part p's slab holds cell c.
+inline bool in_slab(const std::int64_t* slab, int p, std::int64_t c) {
+  return slab[2 * p] <= c && c < slab[2 * p + 1];
+}
+
 /**
  * The reach R' by which inner cells are widened: the largest support radius R, enlarged so that
  * rounding can never hide a pair.

@@ -166,16 +166,11 @@ void cursors_in_parallel(std::int32_t* counts, std::int64_t cells, int team, int
   for (int q = 0; q < part; ++q) at += range_sums[q];
   // In pieces over which the same parts' slabs hold the cells.
   for (std::int64_t c = c0; c < c1;) {
-    const std::int64_t piece = c;
-    std::int64_t next = c1;
-    for (int p = 0; p < team; ++p) {
-      if (slab[2 * p] > piece) next = std::min(next, slab[2 * p]);
-      if (slab[2 * p + 1] > piece) next = std::min(next, slab[2 * p + 1]);
-    }
+    const std::int64_t piece = c, next = slab_piece_end(c, c1, slab, team);
     for (; c < next; ++c) {
       first[c] = at;
       for (int p = 0; p < team; ++p) {
-        if (slab[2 * p] > piece || piece >= slab[2 * p + 1]) continue;
+        if (!in_slab(slab, p, piece)) continue;
         std::int32_t& v = counts[static_cast<std::size_t>(p) * cells + c];
         const std::int32_t here = v;
         v = static_cast<std::int32_t>(at);

@@ -30,15 +30,7 @@ using bgrid_test::PointSet;
 // coarsened as the finder coarsens until the build accepts the layout.
 void build(const PointSet& s, int parts, bool with_bounds, GridOrder order, GridStorage& g) {
   const int dim = s.dim;
-  bgrid::detail::Bounds b;
-  for (int d = 0; d < dim; ++d) {
-    b.lo[d] = b.hi[d] = s.x[d];
-    for (int k = 0; k < s.n; ++k) {
-      b.lo[d] = std::min(b.lo[d], s.x[static_cast<std::size_t>(k) * dim + d]);
-      b.hi[d] = std::max(b.hi[d], s.x[static_cast<std::size_t>(k) * dim + d]);
-    }
-    b.max_abs = std::max({b.max_abs, std::fabs(b.lo[d]), std::fabs(b.hi[d])});
-  }
+  const bgrid::detail::Bounds b = bgrid_test::bounds_of(s);
   const double hmax = *std::max_element(s.h.begin(), s.h.end());
   const double radius = bgrid::detail::support_radius(2.0, hmax);
   bgrid::detail::GridLayout layout = bgrid::detail::plan_layout(dim, s.n, b, radius, nullptr);

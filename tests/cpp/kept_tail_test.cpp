@@ -22,6 +22,7 @@
 #include "grid_layout.hpp"
 #include "search_driver.hpp"
 #include "support/pair_list.hpp"
+#include "support/part_bounds.hpp"
 
 namespace {
 
@@ -78,15 +79,7 @@ struct Grid {
 
 void build(const PointSet& s, double scale, Grid& g) {
   const int dim = s.dim;
-  bgrid::detail::Bounds b;
-  for (int d = 0; d < dim; ++d) {
-    b.lo[d] = b.hi[d] = s.x[d];
-    for (int k = 0; k < s.n; ++k) {
-      b.lo[d] = std::min(b.lo[d], s.x[static_cast<std::size_t>(k) * dim + d]);
-      b.hi[d] = std::max(b.hi[d], s.x[static_cast<std::size_t>(k) * dim + d]);
-    }
-    b.max_abs = std::max({b.max_abs, std::fabs(b.lo[d]), std::fabs(b.hi[d])});
-  }
+  const bgrid::detail::Bounds b = bgrid_test::bounds_of(s);
   const double hmax = *std::max_element(s.h.begin(), s.h.end());
   const double radius = bgrid::detail::support_radius(scale, hmax);
   bgrid::detail::GridLayout layout = bgrid::detail::plan_layout(dim, s.n, b, radius, nullptr);

@@ -23,17 +23,7 @@ using bgrid::detail::RunGrid;
 using bgrid_test::PointSet;
 using bgrid_test::shuffled;
 
-Bounds bounds_of(const PointSet& s) {
-  Bounds b;
-  for (int d = 0; d < s.dim; ++d) {
-    b.lo[d] = b.hi[d] = s.x[d];
-    for (int j = 0; j < s.n; ++j) {
-      b.lo[d] = std::min(b.lo[d], s.x[static_cast<std::size_t>(j) * s.dim + d]);
-      b.hi[d] = std::max(b.hi[d], s.x[static_cast<std::size_t>(j) * s.dim + d]);
-    }
-  }
-  return b;
-}
+using bgrid_test::bounds_of;
 
 // The sort the finder chooses (one pass where the numbering follows space, two otherwise),
 // with each part's bounds as the finder passes them; returns whether it was the one pass.

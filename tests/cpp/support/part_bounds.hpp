@@ -1,9 +1,10 @@
-// Each work part's coordinate bounds, as the finder's input scan computes them, for the grids'
-// builds (grid_layout.hpp: PartBounds).
+// The bounds of a point set, whole (grid_layout.hpp: Bounds) and per work part as the finder's
+// input scan computes them for the grids' builds (PartBounds).
 #ifndef BGRID_TESTS_CPP_SUPPORT_PART_BOUNDS_HPP
 #define BGRID_TESTS_CPP_SUPPORT_PART_BOUNDS_HPP
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -12,6 +13,20 @@
 #include "parallel.hpp"
 
 namespace bgrid_test {
+
+/// The bounding box of s and its largest |coordinate|.
+inline bgrid::detail::Bounds bounds_of(const PointSet& s) {
+  bgrid::detail::Bounds b;
+  for (int d = 0; d < s.dim; ++d) {
+    b.lo[d] = b.hi[d] = s.x[d];
+    for (int k = 0; k < s.n; ++k) {
+      b.lo[d] = std::min(b.lo[d], s.x[static_cast<std::size_t>(k) * s.dim + d]);
+      b.hi[d] = std::max(b.hi[d], s.x[static_cast<std::size_t>(k) * s.dim + d]);
+    }
+    b.max_abs = std::max({b.max_abs, std::fabs(b.lo[d]), std::fabs(b.hi[d])});
+  }
+  return b;
+}
 
 /// The bounds of s's particles in each of `parts` parts of the split the builds use: lo and hi
 /// of part p at [p * 2 * dim] and [p * 2 * dim + dim].
