@@ -250,11 +250,10 @@ inline void sum_weights(Pipeline& p, int team) {
   for (std::int64_t b = 0; b < p.blocks; ++b) p.prefix[b + 1] += p.prefix[b];
 }
 
-// The ranges of the team's threads, from the summed block weights and, with `paced`, the paces
-// learnt for this team (one thread runs this).
-inline void split_ranges(Pipeline& p, int team, double count_cost, bool paced,
-                         double replay_cost = 1.0) {
-  p.team = team;
+// The ranges of the team's threads (p.team, set by sum_weights), from the summed block weights
+// and, with `paced`, the paces learnt for this team (one thread runs this).
+inline void split_ranges(Pipeline& p, double count_cost, bool paced, double replay_cost = 1.0) {
+  const int team = p.team;
   const double* pace = paced && p.pace->team == team ? p.pace->pace.data() : nullptr;
   split_pipelined(p.prefix, p.blocks, team, count_cost, pace, p.bounds, p.mid_blocks, replay_cost);
   // The first particle of a block; block `blocks` starts at n.
@@ -453,7 +452,7 @@ std::int64_t pipelined_search(const SearchInput& in, std::int64_t n, const Searc
         keeps = p.kept_room > 0;
         if (keeps) replay_cost = learnt_replay > 0.0 ? learnt_replay : kReplayCost;
       }
-      split_ranges(p, team_size(), count_cost, true, replay_cost);
+      split_ranges(p, count_cost, true, replay_cost);
     }
     const std::int64_t begin = p.begins[t], mid = p.mids[t], stop = p.begins[t + 1];
     // Thread t >= 1 counts the tail of range t-1 (from that thread's mid on) to learn where its
@@ -536,7 +535,7 @@ int search_in_parts(const SearchInput& in, std::int64_t n, const SearchOutput* o
 #pragma omp single
     {
       sum_weights(p, team_size());
-      split_ranges(p, team_size(), 0.0, false);
+      split_ranges(p, 0.0, false);
     }
     const std::int64_t begin = p.begins[t], stop = p.begins[t + 1];
     int* counts = t == 0 ? countiac : p.priv + static_cast<std::size_t>(t - 1) * n;
